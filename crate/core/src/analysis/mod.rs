@@ -1,0 +1,2 @@
+//! Linear analysis of the full vehicle about straight running: state-space linearisation, modes,
+//! handling FRFs and frequency-domain ride (issue: full-vehicle model).

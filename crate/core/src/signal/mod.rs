@@ -1,0 +1,1 @@
+//! Signal processing shared by the ISO code: FFT helpers, windows, Welch spectra.

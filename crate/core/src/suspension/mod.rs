@@ -1,0 +1,1 @@
+//! Suspension kinematics and compliance from hardpoints: McPherson strut front, trailing arm rear.

@@ -1,0 +1,106 @@
+//! The embedded default vehicle: a C-segment front-wheel-drive sedan with McPherson front and
+//! trailing-arm rear. Sources and reasoning for each number are in `docs/vehicle.md`; the ranges
+//! they fall in are those of `shared/reference/standards.md` ("Typical C-segment sedan").
+
+use super::spec::*;
+
+/// Name of the tyre property file shipped for the default car (`builtin:` prefix in [`TyreModel`]).
+pub const DEFAULT_TIR: &str = "builtin:olley_205_55r16";
+
+fn bushing(radial: f64, axial: f64, conical: f64, torsional: f64) -> Bushing {
+    Bushing { radial, axial, conical, torsional }
+}
+
+fn tyre() -> TyreSpec {
+    // 205/55 R16: unloaded radius 16·25.4/2 + 0.55·205 mm = 316.5 mm; radial stiffness 220 kN/m.
+    TyreSpec {
+        model: TyreModel::MagicFormula { tir: DEFAULT_TIR.to_string() },
+        unloaded_radius: 0.3165,
+        vertical_stiffness: 220e3,
+        vertical_damping: 100.0,
+    }
+}
+
+/// The reference car of the default study.
+pub fn default_vehicle() -> VehicleSpec {
+    VehicleSpec {
+        version: VEHICLE_FILE_VERSION,
+        name: "Olley reference C-segment sedan (FWD, McPherson / trailing arm)".into(),
+        body: Body {
+            mass: 1200.0,
+            // 60/40 static split on a 2.62 m wheelbase; CG height 0.55 m.
+            cg: [-1.048, 0.0, 0.55],
+            ixx: 480.0,
+            iyy: 1900.0,
+            izz: 2050.0,
+            ixz: 0.0,
+            width: 1.78,
+        },
+        front: FrontAxle {
+            hardpoints: McPhersonHardpoints {
+                lca_front: [0.200, 0.370, 0.130],
+                lca_rear: [-0.250, 0.390, 0.140],
+                lca_outer: [0.000, 0.720, 0.140],
+                strut_top: [-0.050, 0.580, 0.840],
+                strut_lower: [-0.020, 0.665, 0.440],
+                tierod_inner: [-0.150, 0.360, 0.200],
+                tierod_outer: [-0.140, 0.700, 0.190],
+                wheel_centre: [0.000, 0.770, 0.298],
+                spindle_inner: [0.000, 0.670, 0.298],
+                spring_lower: [-0.0271, 0.6448, 0.535],
+                spring_upper: [-0.0455, 0.5928, 0.780],
+                arb_link_lower: [-0.030, 0.640, 0.230],
+                arb_link_upper: [-0.023, 0.6565, 0.480],
+            },
+            right: None,
+            bushings: McPhersonBushings {
+                lca_front: bushing(5.0e6, 0.5e6, 1150.0, 60.0),
+                lca_rear: bushing(1.5e6, 0.4e6, 600.0, 60.0),
+                strut_top: bushing(1.5e6, 0.8e6, 600.0, 10.0),
+            },
+            spring: Spring {
+                rate: 26e3,
+                bump_stop: Stop { clearance: 0.070, rate: 50e3, progression: 0.010 },
+                rebound_stop: Stop { clearance: 0.090, rate: 100e3, progression: 0.005 },
+            },
+            damper: PiecewiseDamper { c1: 800.0, c2: 1800.0, c3: 4000.0, c4: 1500.0, v1: -0.10, v2: 0.10 },
+            anti_roll_bar: AntiRollBar { torsional_stiffness: 600.0, lever_arm: 0.20 },
+            wheel: Wheel { unsprung_mass: 40.0, spin_inertia: 0.9, tyre: tyre() },
+            static_toe: 0.0,
+            static_camber: (-0.5f64).to_radians(),
+        },
+        rear: RearAxle {
+            hardpoints: TrailingArmHardpoints {
+                arm_pivot_inner: [-2.190, 0.480, 0.340],
+                arm_pivot_outer: [-2.200, 0.600, 0.340],
+                wheel_centre: [-2.620, 0.765, 0.305],
+                spindle_inner: [-2.620, 0.665, 0.305],
+                spring_lower: [-2.520, 0.600, 0.260],
+                spring_upper: [-2.520, 0.600, 0.460],
+                damper_lower: [-2.600, 0.640, 0.250],
+                damper_upper: [-2.660, 0.620, 0.640],
+                arb_link_lower: [-2.350, 0.550, 0.280],
+                arb_link_upper: [-2.350, 0.550, 0.450],
+            },
+            right: None,
+            bushings: TrailingArmBushings {
+                arm_pivot_inner: bushing(3.0e6, 1.0e6, 1000.0, 60.0),
+                arm_pivot_outer: bushing(3.0e6, 1.0e6, 1000.0, 60.0),
+            },
+            spring: Spring {
+                rate: 30e3,
+                bump_stop: Stop { clearance: 0.070, rate: 50e3, progression: 0.010 },
+                rebound_stop: Stop { clearance: 0.100, rate: 100e3, progression: 0.005 },
+            },
+            damper: PiecewiseDamper { c1: 700.0, c2: 1500.0, c3: 3500.0, c4: 1300.0, v1: -0.10, v2: 0.10 },
+            anti_roll_bar: AntiRollBar { torsional_stiffness: 250.0, lever_arm: 0.20 },
+            wheel: Wheel { unsprung_mass: 35.0, spin_inertia: 0.9, tyre: tyre() },
+            static_toe: (0.1f64).to_radians(),
+            static_camber: (-1.0f64).to_radians(),
+        },
+        // 54 mm of rack per steering-wheel turn, about 15:1 overall with a 0.14 m steering arm.
+        steering: Steering { rack_gain: 0.0086, rack_limit: 0.075 },
+        driveline: Driveline { driven_axle: DrivenAxle::Front, speed_controller_gain: 2000.0 },
+        seat: Seat { driver: [-1.250, 0.370, 0.500] },
+    }
+}

@@ -16,6 +16,7 @@ pub mod analysis;
 pub mod error;
 pub mod iso;
 pub mod manoeuvre;
+pub mod math;
 pub mod metrics;
 pub mod optim;
 pub mod plot;

@@ -2,4 +2,7 @@
 
 pub mod catalog;
 
+pub mod resolve;
+
 pub use catalog::{find, MetricGroup, MetricInfo, CATALOG};
+pub use resolve::{resolve, ResolvedMetric};

@@ -1,0 +1,137 @@
+//! Handling frequency responses from steering-wheel angle to yaw rate, lateral acceleration,
+//! roll angle and sideslip, and the ISO 7401 characteristic values read from them.
+
+use super::frf::{FrfSolver, C64};
+use super::linearise::{input, LinearModel};
+use super::quadrature::gauss_legendre;
+use crate::math::atan2;
+use crate::vehicle::observe::out;
+use nalgebra::DMatrix;
+
+/// Signals of the handling FRF, in the order of [`HandlingFrf::eval`]'s result.
+pub const SIGNALS: [usize; 4] = [out::YAW_RATE, out::LAT_ACC, out::ROLL, out::SIDESLIP];
+
+/// Steering-wheel angle → yaw rate, lateral acceleration, roll, sideslip.
+pub struct HandlingFrf {
+    solver: FrfSolver,
+}
+
+impl HandlingFrf {
+    /// The handling FRF of `lin` with linear damper coefficients `c`.
+    pub fn new(lin: &LinearModel, c: &[f64; 4]) -> Self {
+        let a = lin.a(c);
+        let cm = lin.c(c);
+        let rows: Vec<usize> = SIGNALS.to_vec();
+        let c_sel = DMatrix::from_fn(rows.len(), cm.ncols(), |i, j| cm[(rows[i], j)]);
+        let b0 = lin.b.columns(input::STEER, 1).into_owned();
+        let b1 = DMatrix::zeros(b0.nrows(), 1);
+        let d0 = DMatrix::from_fn(rows.len(), 1, |i, _| lin.d[(rows[i], input::STEER)]);
+        let d1 = DMatrix::zeros(rows.len(), 1);
+        HandlingFrf { solver: FrfSolver::new(&a, b0, b1, &c_sel, d0, d1) }
+    }
+
+    /// The four responses at `f` Hz (per radian of steering-wheel angle).
+    pub fn eval(&self, f: f64) -> [C64; 4] {
+        let mut v = Vec::with_capacity(4);
+        self.solver.eval(f, &mut v);
+        [v[0], v[1], v[2], v[3]]
+    }
+}
+
+/// Phase (deg) of signal `k` at `f`, unwrapped continuously from 0 Hz (where it is 0 or 180).
+pub fn phase_deg(frf: &HandlingFrf, k: usize, f: f64) -> f64 {
+    let steps = ((f / 0.05).ceil() as usize).max(4);
+    let mut prev = arg_deg(frf.eval(0.0)[k]);
+    let mut acc = prev;
+    for i in 1..=steps {
+        let p = arg_deg(frf.eval(f * i as f64 / steps as f64)[k]);
+        let mut d = p - prev;
+        while d > 180.0 {
+            d -= 360.0;
+        }
+        while d < -180.0 {
+            d += 360.0;
+        }
+        acc += d;
+        prev = p;
+    }
+    acc
+}
+
+fn arg_deg(z: C64) -> f64 {
+    atan2(z.im, z.re).to_degrees()
+}
+
+/// Peak of the yaw-rate gain over (0, 4 Hz]: (frequency, gain); frequency 0 when no interior peak.
+pub fn yaw_peak(frf: &HandlingFrf) -> (f64, f64) {
+    let g = |f: f64| frf.eval(f)[0].norm();
+    let g0 = g(0.0);
+    let (mut fb, mut gb) = (0.0, g0);
+    let n = 80;
+    for i in 1..=n {
+        let f = 4.0 * i as f64 / n as f64;
+        let v = g(f);
+        if v > gb {
+            fb = f;
+            gb = v;
+        }
+    }
+    if fb == 0.0 || fb >= 4.0 {
+        return (if fb == 0.0 { 0.0 } else { fb }, gb);
+    }
+    // Golden-section refinement around the grid peak.
+    let (mut lo, mut hi) = (fb - 0.05, fb + 0.05);
+    let phi = 0.618_033_988_749_894_9;
+    for _ in 0..30 {
+        let a = hi - phi * (hi - lo);
+        let b = lo + phi * (hi - lo);
+        if g(a) > g(b) {
+            hi = b;
+        } else {
+            lo = a;
+        }
+    }
+    let f = 0.5 * (lo + hi);
+    (f, g(f).max(gb))
+}
+
+/// RMS roll gain (paper eq. 8): sqrt((1/F)·∫₀^F |H_φ(f)|² df), F = 3 Hz (rad/rad).
+pub fn rms_roll_gain(frf: &HandlingFrf) -> f64 {
+    let fmax = 3.0;
+    let integral: f64 = gauss_legendre(0.0, fmax, 6, 5).iter().map(|&(f, w)| w * frf.eval(f)[2].norm_sqr()).sum();
+    (integral / fmax).sqrt()
+}
+
+/// Second-order fit of the yaw-rate FRF in the bicycle form G₀(1 + T·s)/(1 + 2ζ s/ωn + s²/ωn²)
+/// by Levy's linear least squares over 0.05–2 Hz: returns (fn Hz, ζ).
+pub fn second_order_fit(frf: &HandlingFrf) -> Option<(f64, f64)> {
+    let pts: Vec<(f64, C64)> = (1..=40).map(|i| {
+        let f = 0.05 * i as f64;
+        (f, frf.eval(f)[0])
+    }).collect();
+    fit_levy(&pts)
+}
+
+/// Levy fit of H(s) ≈ (b₀ + b₁s)/(1 + a₁s + a₂s²) to samples (f, H): (fn Hz, ζ).
+pub fn fit_levy(pts: &[(f64, C64)]) -> Option<(f64, f64)> {
+    // H = b0 + b1 s − a1 s H − a2 s² H: real and imaginary parts give two rows per sample.
+    let mut m = DMatrix::zeros(2 * pts.len(), 4);
+    let mut r = nalgebra::DVector::zeros(2 * pts.len());
+    for (k, &(f, h)) in pts.iter().enumerate() {
+        let s = C64::new(0.0, 2.0 * std::f64::consts::PI * f);
+        let cols = [C64::new(1.0, 0.0), s, -s * h, -s * s * h];
+        for (j, c) in cols.iter().enumerate() {
+            m[(2 * k, j)] = c.re;
+            m[(2 * k + 1, j)] = c.im;
+        }
+        r[2 * k] = h.re;
+        r[2 * k + 1] = h.im;
+    }
+    let sol = (m.transpose() * &m).lu().solve(&(m.transpose() * r))?;
+    let (a1, a2) = (sol[2], sol[3]);
+    if !(a2 > 0.0) {
+        return None;
+    }
+    let wn = 1.0 / a2.sqrt();
+    Some((wn / (2.0 * std::f64::consts::PI), a1 * wn / 2.0))
+}

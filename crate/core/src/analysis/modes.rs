@@ -1,0 +1,87 @@
+//! Modes of the linearised vehicle: eigenvalues of A (Schur), eigenvectors by one step of
+//! inverse iteration, and a label from the dominant share of kinetic energy
+//! (heave, pitch, roll, wheel travel, yaw, lateral, longitudinal, wheel spin / tyre lag).
+
+use super::frf::C64;
+use crate::vehicle::model::{ix, Vehicle};
+use nalgebra::{DMatrix, DVector};
+use serde::Serialize;
+
+/// One mode (one of a complex-conjugate pair, or a real mode).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Mode {
+    /// Dominant motion: bounce, pitch, roll, wheel hop, yaw/sideslip, longitudinal, tyre/driveline.
+    pub label: String,
+    /// Damped natural frequency |Im λ|/2π (Hz); 0 for a real mode.
+    pub frequency_hz: f64,
+    /// Undamped natural frequency |λ|/2π (Hz).
+    pub undamped_frequency_hz: f64,
+    /// Damping ratio −Re λ/|λ|.
+    pub damping_ratio: f64,
+    pub eigenvalue_re: f64,
+    pub eigenvalue_im: f64,
+}
+
+/// The modes of `a` (reduced states `states` of `veh`), sorted by undamped frequency.
+pub fn modes(veh: &Vehicle, a: &DMatrix<f64>, states: &[usize]) -> Vec<Mode> {
+    let n = a.nrows();
+    let eig = a.clone().complex_eigenvalues();
+    let ac = a.map(|v| C64::new(v, 0.0));
+    let mut out = Vec::new();
+    for lam in eig.iter() {
+        if lam.im < -1e-9 || !lam.re.is_finite() || !lam.im.is_finite() {
+            continue;
+        }
+        let v = eigenvector(&ac, *lam, n);
+        let label = label(veh, &v, *lam, states);
+        let mag = lam.norm();
+        out.push(Mode {
+            label,
+            frequency_hz: lam.im.abs() / (2.0 * std::f64::consts::PI),
+            undamped_frequency_hz: mag / (2.0 * std::f64::consts::PI),
+            damping_ratio: if mag > 0.0 { -lam.re / mag } else { 1.0 },
+            eigenvalue_re: lam.re,
+            eigenvalue_im: lam.im.max(0.0),
+        });
+    }
+    out.sort_by(|a, b| a.undamped_frequency_hz.total_cmp(&b.undamped_frequency_hz));
+    out
+}
+
+fn eigenvector(a: &DMatrix<C64>, lam: C64, n: usize) -> DVector<C64> {
+    let shift = lam + C64::new(1e-9 * (1.0 + lam.norm()), 1e-9 * (1.0 + lam.norm()));
+    let m = DMatrix::from_fn(n, n, |i, j| if i == j { shift } else { C64::new(0.0, 0.0) } - a[(i, j)]);
+    let b = DVector::from_fn(n, |i, _| C64::new(1.0 + 0.1 * i as f64, 0.3));
+    let v = m.lu().solve(&b).unwrap_or(b);
+    let norm = v.norm();
+    if norm > 0.0 && norm.is_finite() { v / C64::new(norm, 0.0) } else { v }
+}
+
+fn label(veh: &Vehicle, v: &DVector<C64>, lam: C64, states: &[usize]) -> String {
+    let get = |s: usize| states.iter().position(|&k| k == s).map_or(0.0, |i| v[i].norm_sqr());
+    let l2 = lam.norm_sqr();
+    let m = veh.total_mass;
+    let unsprung: f64 = veh.corners.iter().map(|c| c.mass).sum::<f64>() / 4.0;
+    let spin: f64 = veh.corners.iter().map(|c| c.spin_inertia).sum::<f64>() / 4.0;
+    let hop: f64 = (0..4).map(|i| get(ix::TRAVEL + i)).sum::<f64>() * unsprung * l2;
+    let spin_e: f64 = (0..4).map(|i| get(ix::SPIN + i)).sum::<f64>() * spin;
+    let cands = [
+        ("bounce", veh.body_mass * get(ix::POS + 2) * l2),
+        ("roll", veh.inertia[(0, 0)] * get(ix::EUL) * l2),
+        ("pitch", veh.inertia[(1, 1)] * get(ix::EUL + 1) * l2),
+        ("wheel hop", hop),
+        ("yaw/sideslip", veh.inertia[(2, 2)] * get(ix::OMEGA + 2) + m * get(ix::VEL + 1)),
+        ("longitudinal", m * get(ix::VEL)),
+        ("tyre/driveline", spin_e),
+    ];
+    let mut best = cands[0];
+    for c in cands {
+        if c.1 > best.1 {
+            best = c;
+        }
+    }
+    if best.1 <= 0.0 {
+        return "tyre/driveline".into();
+    }
+    best.0.to_string()
+}

@@ -1,0 +1,296 @@
+//! Equations of motion by Kane's method (virtual work with the kinematic-path unsprung masses),
+//! which conserves energy exactly without damping (checked in `energy` tests).
+//!
+//! Generalised speeds u = (v, ω, ż₁…ż₄): body CG velocity and angular velocity in body axes and
+//! the wheel-travel rates. A point mass m on its path ρ(z) has velocity v + ω×ρ + ρ′ż = A·u with
+//! A = [I | −[ρ]× | ρ′eᵢ] and acceleration A·u̇ + b, b = ω×v + ω×(ω×ρ) + 2ω×ρ′ż + ρ″ż².
+//! Kane: (M_body + Σ m AᵀA)·u̇ = Σ Aᵀ(F − m b) + Aᵀ_P F_tyre + Q_suspension + body gyroscopic terms.
+//! Suspension forces act on the travel coordinate through their motion ratios (virtual work).
+
+use super::corner::{geometry, CornerGeometry};
+use super::model::{ix, DamperLaw, State, Vehicle, RELAXATION_FLOOR, SLIP_SPEED_FLOOR};
+use super::stops;
+use crate::math::{atan, cos, sin};
+use crate::tyre::TyreInput;
+use crate::{OlleyError, Result};
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+
+/// Driver and road inputs at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Inputs {
+    /// Steering-wheel angle (rad, + left).
+    pub steer: f64,
+    /// Road height under each contact patch (m) and its time derivative (m/s).
+    pub road: [f64; 4],
+    pub road_rate: [f64; 4],
+    /// Target forward speed of the speed controller (m/s).
+    pub speed: f64,
+}
+
+/// How the tyres touch the ground.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Contact {
+    /// Horizontal tyre forces on (off for free vibration at standstill and statics).
+    pub horizontal: bool,
+    /// Vertical tyre force allowed to pull (statics from a start above the ground).
+    pub bilateral: bool,
+}
+
+impl Contact {
+    /// Statics: no horizontal forces, bilateral vertical springs.
+    pub const STATIC: Contact = Contact { horizontal: false, bilateral: true };
+}
+
+/// Everything observable at one instant (for outputs, CSV columns and linear analysis).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Frame {
+    /// Generalised accelerations u̇ (v̇, ω̇, z̈).
+    pub accel: [f64; 10],
+    pub fz: [f64; 4],
+    pub fy: [f64; 4],
+    pub fx: [f64; 4],
+    /// Spring deflection from design (m, compression +).
+    pub spring_defl: [f64; 4],
+    /// Damper extension velocity (m/s).
+    pub damper_vel: [f64; 4],
+    /// Road-wheel steer angle including compliance (rad).
+    pub steer: [f64; 4],
+}
+
+pub type Mat10 = SMatrix<f64, 10, 10>;
+pub type Vec10 = SVector<f64, 10>;
+
+/// Rotation body → earth for ZYX Euler angles (roll φ, pitch θ, yaw ψ).
+pub fn rotation(phi: f64, theta: f64, psi: f64) -> Matrix3<f64> {
+    let (sf, cf) = (sin(phi), cos(phi));
+    let (st, ct) = (sin(theta), cos(theta));
+    let (sp, cp) = (sin(psi), cos(psi));
+    Matrix3::new(
+        cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf,
+        sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf,
+        -st, ct * sf, ct * cf,
+    )
+}
+
+fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::new(0.0, -a.z, a.y, a.z, 0.0, -a.x, -a.y, a.x, 0.0)
+}
+
+/// Partial-velocity matrix of a body-fixed-path point at `r` with path tangent `dr` for corner `i`.
+fn partials(r: &Vector3<f64>, dr: &Vector3<f64>, i: usize) -> SMatrix<f64, 3, 10> {
+    let mut a = SMatrix::<f64, 3, 10>::zeros();
+    a.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity());
+    a.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-skew(r)));
+    a.fixed_view_mut::<3, 1>(0, 6 + i).copy_from(dr);
+    a
+}
+
+/// The rack travel (m, body +y) for a steering-wheel angle, within the rack limit.
+pub fn rack_travel(veh: &Vehicle, steer: f64) -> f64 {
+    (-veh.rack_gain * steer).clamp(-veh.rack_limit, veh.rack_limit)
+}
+
+/// Mass matrix, right-hand side and observables of the generalised speeds at state `x`.
+pub struct Assembly {
+    pub mass: Mat10,
+    pub rhs: Vec10,
+    pub frame: Frame,
+    pub geo: [CornerGeometry; 4],
+    pub slip_rate: [f64; 4],
+    pub spin_accel: [f64; 4],
+}
+
+impl Vehicle {
+    /// Assembles the equations of motion at state `x` under inputs `inp`.
+    pub fn assemble(&self, x: &State, inp: &Inputs) -> Result<Assembly> {
+        self.assemble_with(x, inp, Contact { horizontal: self.ground_forces, bilateral: false })
+    }
+
+    /// [`Vehicle::assemble`] with a given tyre contact model.
+    pub fn assemble_with(&self, x: &State, inp: &Inputs, contact: Contact) -> Result<Assembly> {
+        let pos = Vector3::new(x[ix::POS], x[ix::POS + 1], x[ix::POS + 2]);
+        let (phi, theta, psi) = (x[ix::EUL], x[ix::EUL + 1], x[ix::EUL + 2]);
+        let v = Vector3::new(x[ix::VEL], x[ix::VEL + 1], x[ix::VEL + 2]);
+        let w = Vector3::new(x[ix::OMEGA], x[ix::OMEGA + 1], x[ix::OMEGA + 2]);
+        let rot = rotation(phi, theta, psi);
+        let g_body = rot.transpose() * Vector3::new(0.0, 0.0, -self.g);
+        let rack = rack_travel(self, inp.steer);
+
+        let mut mass = Mat10::zeros();
+        let mut rhs = Vec10::zeros();
+        let mb = self.body_mass;
+        for k in 0..3 {
+            mass[(k, k)] = mb;
+        }
+        mass.fixed_view_mut::<3, 3>(3, 3).copy_from(&self.inertia);
+        rhs.fixed_rows_mut::<3>(0).copy_from(&(mb * g_body - mb * w.cross(&v)));
+        rhs.fixed_rows_mut::<3>(3).copy_from(&(-w.cross(&(self.inertia * w))));
+
+        let mut frame = Frame::default();
+        let mut geo = [CornerGeometry::default(); 4];
+        let mut slip_rate = [0.0; 4];
+        let mut spin_accel = [0.0; 4];
+        let drive = self.speed_gain * (inp.speed - v.x);
+        let n_driven = self.corners.iter().filter(|c| c.driven).count().max(1) as f64;
+        for (i, c) in self.corners.iter().enumerate() {
+            let z = x[ix::TRAVEL + i];
+            let zd = x[ix::TRAVEL_RATE + i];
+            let cg = geometry(c, z, rack)?;
+            geo[i] = cg;
+            // Unsprung point mass on its path.
+            let a = partials(&cg.wc, &cg.dwc, i);
+            let b = w.cross(&v) + w.cross(&w.cross(&cg.wc)) + 2.0 * zd * w.cross(&cg.dwc) + zd * zd * cg.ddwc;
+            mass += c.mass * a.transpose() * a;
+            rhs += a.transpose() * (c.mass * (g_body - b));
+            // Suspension forces on the travel coordinate.
+            let defl = c.spring_design_length - cg.spring_length;
+            let f_spring = c.spring_rate * (c.spring_free_length - cg.spring_length) + stops::force(&c.bump_stop, &c.rebound_stop, defl);
+            let vd = cg.damper_ratio * zd;
+            let f_damper = match self.damper_law {
+                DamperLaw::Piecewise => c.damper.force(vd),
+                DamperLaw::Linear(k) => k[i] * vd,
+            };
+            rhs[6 + i] += f_spring * cg.spring_ratio - f_damper * cg.damper_ratio;
+            frame.spring_defl[i] = defl;
+            frame.damper_vel[i] = vd;
+            // Tyre.
+            let t = self.tyre_forces(i, x, inp, contact, (&rot, &pos, &v, &w), &cg)?;
+            let f_body = rot.transpose() * t.force_world;
+            let ap = partials(&cg.p, &cg.dp, i);
+            rhs += ap.transpose() * f_body;
+            let mz_body = rot.transpose() * Vector3::new(0.0, 0.0, t.mz);
+            for k in 0..3 {
+                rhs[3 + k] += mz_body[k];
+            }
+            frame.fz[i] = t.fz;
+            frame.fy[i] = t.fy;
+            frame.fx[i] = t.fx;
+            frame.steer[i] = t.steer;
+            slip_rate[i] = t.slip_rate;
+            let torque = if c.driven { drive / n_driven * t.radius } else { 0.0 };
+            spin_accel[i] = (torque - t.fx * t.radius) / c.spin_inertia;
+        }
+        // Anti-roll bars: V = ½·(k/l²)·(s_L − s_R)².
+        for (axle, bar) in self.arb.iter().enumerate() {
+            let (l, r) = (2 * axle, 2 * axle + 1);
+            let kb = bar.torsional_stiffness / (bar.lever_arm * bar.lever_arm);
+            let d = geo[l].arb_displacement - geo[r].arb_displacement;
+            rhs[6 + l] -= kb * d * geo[l].arb_ratio;
+            rhs[6 + r] += kb * d * geo[r].arb_ratio;
+        }
+        Ok(Assembly { mass, rhs, frame, geo, slip_rate, spin_accel })
+    }
+
+    /// State derivative ẋ = f(x, inputs); also returns the instant's observables.
+    pub fn derivatives(&self, x: &State, inp: &Inputs, dx: &mut State) -> Result<Frame> {
+        let mut asm = self.assemble(x, inp)?;
+        let chol = asm.mass.cholesky().ok_or_else(|| OlleyError::Diverged {
+            what: "mass matrix".into(),
+            at: 0.0,
+            message: "not positive definite".into(),
+        })?;
+        let ud = chol.solve(&asm.rhs);
+        let (phi, theta, psi) = (x[ix::EUL], x[ix::EUL + 1], x[ix::EUL + 2]);
+        let rot = rotation(phi, theta, psi);
+        let v = Vector3::new(x[ix::VEL], x[ix::VEL + 1], x[ix::VEL + 2]);
+        let pd = rot * v;
+        let (p, q, r) = (x[ix::OMEGA], x[ix::OMEGA + 1], x[ix::OMEGA + 2]);
+        let (sf, cf, ct) = (sin(phi), cos(phi), cos(theta));
+        let tt = sin(theta) / ct;
+        dx[ix::POS] = pd.x;
+        dx[ix::POS + 1] = pd.y;
+        dx[ix::POS + 2] = pd.z;
+        dx[ix::EUL] = p + (q * sf + r * cf) * tt;
+        dx[ix::EUL + 1] = q * cf - r * sf;
+        dx[ix::EUL + 2] = (q * sf + r * cf) / ct;
+        for k in 0..6 {
+            dx[ix::VEL + k] = ud[k];
+        }
+        for i in 0..4 {
+            dx[ix::TRAVEL + i] = x[ix::TRAVEL_RATE + i];
+            dx[ix::TRAVEL_RATE + i] = ud[6 + i];
+            dx[ix::SPIN + i] = asm.spin_accel[i];
+            dx[ix::SLIP + i] = asm.slip_rate[i];
+        }
+        for k in 0..10 {
+            asm.frame.accel[k] = ud[k];
+        }
+        if dx.iter().any(|d| !d.is_finite()) {
+            return Err(OlleyError::Diverged { what: "vehicle model".into(), at: 0.0, message: "non-finite state derivative".into() });
+        }
+        Ok(asm.frame)
+    }
+}
+
+/// One tyre's forces and lag dynamics.
+struct TyreResult {
+    force_world: Vector3<f64>,
+    mz: f64,
+    fz: f64,
+    fy: f64,
+    fx: f64,
+    steer: f64,
+    radius: f64,
+    slip_rate: f64,
+}
+
+impl Vehicle {
+    fn tyre_forces(
+        &self,
+        i: usize,
+        x: &State,
+        inp: &Inputs,
+        contact: Contact,
+        body: (&Matrix3<f64>, &Vector3<f64>, &Vector3<f64>, &Vector3<f64>),
+        cg: &CornerGeometry,
+    ) -> Result<TyreResult> {
+        let (rot, pos, v, w) = body;
+        let c = &self.corners[i];
+        let zd = x[ix::TRAVEL_RATE + i];
+        let p_world = pos + rot * cg.p;
+        let vp_world = rot * (v + w.cross(&cg.p) + zd * cg.dp);
+        let defl = inp.road[i] + c.static_deflection - p_world.z;
+        let ground = contact.horizontal;
+        let fz = if contact.bilateral {
+            c.tyre_kz * defl + c.tyre_cz * (inp.road_rate[i] - vp_world.z)
+        } else if defl > 0.0 { (c.tyre_kz * defl + c.tyre_cz * (inp.road_rate[i] - vp_world.z)).max(0.0) } else { 0.0 };
+        let radius = c.unloaded_radius - defl.max(0.0);
+        let lean = cg.lean - x[ix::EUL];
+        let alpha_lag = x[ix::SLIP + i];
+        let spin = x[ix::SPIN + i];
+        let side = if c.mirrored { -1.0 } else { 1.0 };
+        // Pass 1 without compliance, pass 2 with the compliance steer and camber of pass 1.
+        let mut steer = cg.steer;
+        let mut dlean = 0.0;
+        let mut out = (Vector3::zeros(), 0.0, 0.0, 0.0);
+        let mut alpha_kin = 0.0;
+        let mut vx = 0.0;
+        for pass in 0..2 {
+            let head = rot * Vector3::new(cos(steer), sin(steer), 0.0);
+            let hn = (head.x * head.x + head.y * head.y).sqrt();
+            let ef = Vector3::new(head.x / hn, head.y / hn, 0.0);
+            let el = Vector3::new(-ef.y, ef.x, 0.0);
+            vx = vp_world.dot(&ef);
+            let vy = vp_world.dot(&el);
+            let vref = vx.abs().max(SLIP_SPEED_FLOOR);
+            alpha_kin = atan(-vy / vref);
+            if !ground || fz <= 0.0 {
+                out = (Vector3::new(0.0, 0.0, fz), 0.0, 0.0, 0.0);
+                break;
+            }
+            let kappa = (spin * radius - vx) / vref;
+            let input = TyreInput { fz, kappa, alpha: c.signs.alpha * alpha_lag, gamma: c.signs.gamma * (lean + dlean), vx };
+            let f = c.tyre.forces(&input);
+            let mz = f.mz * c.signs.mz;
+            out = (ef * f.fx + el * f.fy + Vector3::new(0.0, 0.0, fz), mz, f.fy, f.fx);
+            if pass == 0 {
+                let k = &c.compliance;
+                steer = cg.steer - k.toe_per_fy * f.fy - side * k.toe_per_fx * f.fx - k.toe_per_mz * mz;
+                dlean = k.camber_per_fy * f.fy + k.camber_per_mz * mz;
+            }
+        }
+        let sigma = c.tyre.relaxation_length(fz).max(RELAXATION_FLOOR);
+        let slip_rate = if ground { vx.abs() / sigma * (alpha_kin - alpha_lag) } else { 0.0 };
+        Ok(TyreResult { force_world: out.0, mz: out.1, fz, fy: out.2, fx: out.3, steer, radius, slip_rate })
+    }
+}

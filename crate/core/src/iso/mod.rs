@@ -1,2 +1,7 @@
 //! The standards: ISO 8608 road profiles, ISO 2631-1 frequency weighting and evaluation,
 //! ISO 7401 lateral transient response analysis, and the ISO 3888-1 / ISO 4138 test definitions.
+
+pub mod weighting;
+pub mod coherence;
+pub mod road;
+pub mod characteristic;

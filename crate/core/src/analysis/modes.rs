@@ -85,3 +85,12 @@ fn label(veh: &Vehicle, v: &DVector<C64>, lam: C64, states: &[usize]) -> String 
     }
     best.0.to_string()
 }
+
+/// The modes of the vehicle of `spec` about straight running at `speed` (m/s), dampers at their
+/// small-amplitude equivalent coefficient (mean of the slopes at zero velocity).
+pub fn vehicle_modes(spec: &crate::vehicle::VehicleSpec, speed: f64) -> crate::Result<Vec<Mode>> {
+    let mut veh = Vehicle::from_spec(spec)?;
+    let lin = super::linearise::linearise(&mut veh, speed)?;
+    let c: [f64; 4] = std::array::from_fn(|i| super::equivalent_damping::equivalent_coefficient(&veh.corners[i].damper, 0.0));
+    Ok(modes(&veh, &lin.a(&c), &lin.states))
+}

@@ -1,8 +1,13 @@
-//! The ride and handling metric catalog: stable ids, units and definitions.
+//! The ride and handling metric catalog (stable ids, units, definitions) and the evaluation of
+//! a vehicle's metrics in the linear and time modes.
 
 pub mod catalog;
-
+pub mod evaluate;
+pub mod linear_metrics;
 pub mod resolve;
+pub mod ride_rates;
+pub mod time_metrics;
 
 pub use catalog::{find, MetricGroup, MetricInfo, CATALOG};
+pub use evaluate::{evaluate, EvalOptions, Evaluation, Mode, RoadSpec, TrackCoherence};
 pub use resolve::{resolve, ResolvedMetric};

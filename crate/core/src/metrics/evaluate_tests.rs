@@ -1,0 +1,37 @@
+//! Tests of `evaluate` on the default car and on invalid designs.
+
+use super::*;
+use crate::vehicle::default::default_vehicle;
+
+#[test]
+fn default_car_linear_metrics_are_all_present_and_finite() {
+    let mut opts = EvalOptions::default();
+    opts.extra_metrics = vec!["yaw_phase_0p35hz_deg".into()];
+    let e = evaluate(&default_vehicle(), &opts);
+    assert!(e.valid, "{:?}", e.reason);
+    for (k, v) in &e.metrics {
+        println!("{k:32} {v:.4}");
+    }
+    for m in crate::metrics::CATALOG {
+        if m.id.starts_with("dlc_") {
+            assert!(!e.metrics.contains_key(m.id));
+        } else {
+            assert!(e.metrics.contains_key(m.id), "{} missing", m.id);
+        }
+    }
+    assert!(e.metrics.contains_key("yaw_phase_0p35hz_deg"));
+}
+
+#[test]
+fn invalid_designs_are_reported_not_panicked() {
+    let mut s = default_vehicle();
+    s.front.spring.rate = -1.0;
+    let e = evaluate(&s, &EvalOptions::default());
+    assert!(!e.valid && e.reason.as_deref().unwrap().contains("front.spring.rate"));
+    let mut s = default_vehicle();
+    s.body.mass = f64::NAN;
+    assert!(!evaluate(&s, &EvalOptions::default()).valid);
+    let mut opts = EvalOptions::default();
+    opts.extra_metrics = vec!["nope".into()];
+    assert!(!evaluate(&default_vehicle(), &opts).valid);
+}

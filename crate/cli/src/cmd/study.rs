@@ -2,6 +2,7 @@
 
 use super::{input_error, CliResult};
 use clap::{Args, Subcommand};
+use olley_core::study::StudyFile;
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -13,7 +14,11 @@ pub struct StudyArgs {
 #[derive(Subcommand)]
 enum StudyCommand {
     /// Print the default study (JSON).
-    Init,
+    Init {
+        /// Print the small quick-look study instead of the paper-sized default.
+        #[arg(long)]
+        quick: bool,
+    },
     /// Run a study file; results go to --out DIR.
     Run {
         file: PathBuf,
@@ -26,8 +31,11 @@ enum StudyCommand {
 
 pub fn run(args: StudyArgs) -> CliResult {
     match args.what {
-        StudyCommand::Init | StudyCommand::Run { .. } | StudyCommand::Resume { .. } => {
-            Err(input_error("study: not implemented yet"))
+        StudyCommand::Init { quick } => {
+            let s = if quick { StudyFile::quick_study() } else { StudyFile::default_study() };
+            println!("{}", s.to_json());
+            Ok(())
         }
+        StudyCommand::Run { .. } | StudyCommand::Resume { .. } => Err(input_error("study run/resume: not implemented yet")),
     }
 }

@@ -1,4 +1,70 @@
-# Placeholder; the foundation work replaces it with serve / test / dist / bench.
-.PHONY: test
-test:
+# Olley build. Two commands for users: `make serve` and `make test` (see README.md).
+# Every target first runs tools/install.sh, which installs only what is missing.
+SHELL := bash
+.SHELLFLAGS := -euo pipefail -c
+.DEFAULT_GOAL := serve
+
+NIGHTLY  := $(shell cat tools/nightly-version)
+WASM     := wasm32-unknown-unknown
+PORT     ?= 8080
+# threads flavour: atomics + bulk memory for every crate (std rebuilt with them), an explicit
+# maximum memory (1 GiB; shared memories must declare one). +mutable-globals is already in the
+# target's defaults. The final link must also make the memory shared and imported and export
+# the TLS symbols wasm-bindgen's thread support needs; current nightlies no longer do that on
+# their own, so those args go to the olley-wasm link only (`cargo rustc -- ...`).
+THREADS_RUSTFLAGS := -C target-feature=+atomics,+bulk-memory -C link-arg=--max-memory=1073741824
+THREADS_LINK := --shared-memory --import-memory --export=__wasm_init_tls --export=__tls_size \
+                --export=__tls_align --export=__tls_base
+export CHROMEDRIVER ?= /usr/bin/chromedriver
+
+.PHONY: serve test dist bench install wasm wasm-single wasm-threads site test-native test-wasm test-e2e clean
+
+install:
+	@bash tools/install.sh
+
+## dist: both wasm flavours and the site, complete static site in dist/
+dist: install
+	@$(MAKE) --no-print-directory wasm site
+
+wasm: wasm-single wasm-threads
+
+wasm-single:
+	cargo build -p olley-wasm --target $(WASM) --release
+	wasm-bindgen --target web --out-dir build/pkg/single target/$(WASM)/release/olley_wasm.wasm
+
+wasm-threads:
+	RUSTFLAGS='$(THREADS_RUSTFLAGS)' cargo +$(NIGHTLY) rustc -Z build-std=panic_abort,std \
+	  -p olley-wasm --lib --features threads --target $(WASM) --release --target-dir target/threads \
+	  -- $(foreach a,$(THREADS_LINK),-C link-arg=$(a))
+	wasm-bindgen --target web --out-dir build/pkg/threads target/threads/$(WASM)/release/olley_wasm.wasm
+
+site:
+	cd web && npx tsc --noEmit && npx vite build --logLevel warn
+	mkdir -p dist/pkg && rm -rf dist/pkg/* && cp -r build/pkg/single build/pkg/threads dist/pkg/
+	find dist/pkg -name '*.d.ts' -delete
+	node tools/precache.mjs dist
+
+## serve: build everything and serve dist/ with COOP/COEP on http://127.0.0.1:$(PORT)
+serve: dist
+	node tools/serve.mjs --root dist --port $(PORT)
+
+## test: native tests, olley-core on wasm32 in headless Chromium, Playwright against dist/
+test: dist
+	@$(MAKE) --no-print-directory test-native test-wasm test-e2e
+
+test-native:
 	cargo test --workspace
+
+# olley-core's tests as wasm32 in headless Chromium (single flavour: no atomics).
+test-wasm:
+	WASM_BINDGEN_USE_BROWSER=1 WASM_BINDGEN_TEST_TIMEOUT=600 cargo test -p olley-core --target $(WASM)
+
+test-e2e:
+	cd tests && node --test --test-concurrency=1 ./*.spec.mjs
+
+## bench: every `cargo bench` target in the workspace
+bench: install
+	cargo bench --workspace
+
+clean:
+	rm -rf dist build target/threads

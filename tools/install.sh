@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs everything Olley's build and tests need. Idempotent: each step checks before it acts.
-# Versions are pinned here and in rust-toolchain files; nothing relies on a previous machine's state.
+# Versions are pinned in tools/ (nightly, wasm-bindgen) and in the committed npm lockfiles;
+# nothing relies on a previous machine's state. Needs rustup/cargo and Node >= 20.19 beforehand.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -9,26 +10,39 @@ NIGHTLY=$(cat tools/nightly-version)
 WASM_BINDGEN=$(cat tools/wasm-bindgen-version)
 
 say() { echo "[install] $*"; }
+die() { echo "[install] error: $*" >&2; exit 1; }
+
+command -v rustup >/dev/null || die "rustup not found: install it from https://rustup.rs, then re-run"
+command -v node >/dev/null || die "Node.js not found: install Node >= 20.19 (e.g. from nodejs.org or your distribution), then re-run"
+node -e 'const [a,b]=process.versions.node.split(".").map(Number); process.exit(a>20||(a===20&&b>=19)?0:1)' \
+  || die "Node $(node --version) is too old: Vite needs >= 20.19"
+lock_version=$(grep -A1 '^name = "wasm-bindgen"$' Cargo.lock | sed -n 's/^version = "\(.*\)"/\1/p')
+[ "$lock_version" = "$WASM_BINDGEN" ] || die "Cargo.lock has wasm-bindgen $lock_version but tools/wasm-bindgen-version says $WASM_BINDGEN"
 
 if ! rustup target list --installed | grep -q '^wasm32-unknown-unknown$'; then
   say "rustup target add wasm32-unknown-unknown"; rustup target add wasm32-unknown-unknown
 fi
-if ! rustup toolchain list | grep -q "^$NIGHTLY"; then
-  say "installing $NIGHTLY"
+if ! rustup toolchain list | grep -q "^$NIGHTLY" \
+   || ! rustup +"$NIGHTLY" component list --installed 2>/dev/null | grep -q '^rust-src' \
+   || ! rustup +"$NIGHTLY" target list --installed 2>/dev/null | grep -q '^wasm32-unknown-unknown$'; then
+  say "installing $NIGHTLY with rust-src and wasm32 (threads flavour)"
   rustup toolchain install "$NIGHTLY" --profile minimal -c rust-src -t wasm32-unknown-unknown
 fi
-if ! command -v wasm-bindgen >/dev/null || [ "$(wasm-bindgen --version | awk '{print $2}')" != "$WASM_BINDGEN" ]; then
+if ! command -v wasm-bindgen >/dev/null || ! command -v wasm-bindgen-test-runner >/dev/null \
+   || [ "$(wasm-bindgen --version | awk '{print $2}')" != "$WASM_BINDGEN" ]; then
   # --locked fails here: the registry lacks one pinned transitive version of the CLI's lockfile.
-  say "cargo install wasm-bindgen-cli $WASM_BINDGEN"; cargo install wasm-bindgen-cli --version "$WASM_BINDGEN" --force
+  say "cargo install wasm-bindgen-cli $WASM_BINDGEN (takes a few minutes)"
+  cargo install wasm-bindgen-cli --version "$WASM_BINDGEN" --force
 fi
 if [ "${OLLEY_SKIP_BROWSER:-0}" != 1 ] && { [ ! -x /usr/bin/chromium ] || [ ! -x /usr/bin/chromedriver ]; }; then
-  say "apt-get install chromium chromium-driver"
+  say "apt-get install chromium chromium-driver (headless browser for the tests)"
+  sudo=""; [ "$(id -u)" = 0 ] || sudo="sudo"
   export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq && apt-get install -y -qq chromium chromium-driver >/dev/null
+  $sudo apt-get update -qq && $sudo apt-get install -y -qq chromium chromium-driver >/dev/null
 fi
-if [ -f web/package-lock.json ]; then
-  if [ ! -d web/node_modules ] || [ web/package-lock.json -nt web/node_modules/.package-lock.json ]; then
-    say "npm ci (web)"; (cd web && npm ci --no-audit --no-fund)
+for dir in web tests; do
+  if [ ! -d "$dir/node_modules" ] || [ "$dir/package-lock.json" -nt "$dir/node_modules/.package-lock.json" ]; then
+    say "npm ci ($dir)"; (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
   fi
-fi
+done
 say "ok"

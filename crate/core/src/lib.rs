@@ -19,6 +19,7 @@ pub mod manoeuvre;
 pub mod math;
 pub mod metrics;
 pub mod optim;
+pub mod parallel;
 pub mod plot;
 pub mod signal;
 pub mod study;

@@ -1,8 +1,14 @@
 //! olley-wasm: translates between JavaScript values and olley-core calls for the web worker.
 //! It implements nothing itself; every computation is a call into olley-core.
+//!
+//! Two builds of this crate exist (see docs/build.md): `single` (stable, no atomics; rayon runs
+//! every job on the worker's own thread) and `threads` (nightly, shared memory; the worker calls
+//! `initThreadPool(n)` once, which starts `n` Web Workers that rayon uses as its pool).
 
 use wasm_bindgen::prelude::*;
 
+/// Starts rayon's pool of `n` Web Workers (threads flavour only). Returns a Promise; the worker
+/// awaits it once before any other call. Never call it inside wasm-bindgen-test: it hangs there.
 #[cfg(feature = "threads")]
 pub use wasm_bindgen_rayon::init_thread_pool;
 
@@ -22,4 +28,11 @@ pub fn thread_count() -> usize {
 #[wasm_bindgen]
 pub fn default_vehicle() -> Result<JsValue, JsError> {
     serde_wasm_bindgen::to_value(&olley_core::vehicle::default::default_vehicle()).map_err(|e| JsError::new(&e.to_string()))
+}
+
+/// Runs [`olley_core::parallel::check_batch`] (through rayon's `par_map`) and returns its
+/// numbers; the end-to-end tests compare them bit for bit between the two flavours.
+#[wasm_bindgen]
+pub fn parallel_check(points: usize, steps: usize) -> Vec<f64> {
+    olley_core::parallel::check_batch(points, steps)
 }

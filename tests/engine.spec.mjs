@@ -1,0 +1,92 @@
+// The engine contract of issue 2: which wasm flavour runs under which hosting, and that the
+// parallel computation gives the same numbers in both.
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { engineText, open, screenshot } from './lib/browser.mjs';
+
+const BATCH = { points: 48, steps: 4000 };
+const bits = (values) => values.map((v) => Buffer.from(new Float64Array([v]).buffer).toString('hex'));
+
+async function parallelCheck(page) {
+  return page.evaluate((req) => globalThis.olleyEngine.call('parallelCheck', req), BATCH);
+}
+
+describe('engine', () => {
+  let single;
+
+  before(async () => {
+    const s = await open({ coi: false, sw: false });
+    try {
+      assert.equal(await (await s.page.goto(s.url)).status(), 200);
+      assert.equal(await engineText(s.page), 'single');
+      single = await parallelCheck(s.page);
+      await screenshot(s.page, 'engine-single');
+      assert.deepEqual(s.offOrigin, []);
+      assert.deepEqual(s.errors, []);
+    } finally {
+      await s.close();
+    }
+  });
+
+  test('without headers and without service worker: single, and it computes', () => {
+    assert.equal(single.values.length, BATCH.points);
+    assert.ok(single.values.every((v) => Number.isFinite(v) && v > 0));
+  });
+
+  test('with COOP/COEP: threads N (N = hardwareConcurrency) and the same numbers bit for bit', async () => {
+    const s = await open({ coi: true, sw: false });
+    try {
+      await s.page.goto(s.url);
+      const cores = await s.page.evaluate(() => navigator.hardwareConcurrency);
+      assert.equal(await engineText(s.page), `threads ${cores}`);
+      const threaded = await parallelCheck(s.page);
+      assert.deepEqual(bits(threaded.values), bits(single.values));
+      console.log(`# parallelCheck ${BATCH.points}x${BATCH.steps}: threads ${cores} ${threaded.ms.toFixed(0)} ms, single ${single.ms.toFixed(0)} ms`);
+      await screenshot(s.page, 'engine-threads');
+      assert.deepEqual(s.offOrigin, []);
+      assert.deepEqual(s.errors, []);
+    } finally {
+      await s.close();
+    }
+  });
+
+  test('without headers but with the service worker: one reload, then threads', async () => {
+    const s = await open({ coi: false, sw: true });
+    try {
+      await s.page.goto(s.url);
+      const shown = await engineText(s.page);
+      const cores = await s.page.evaluate(() => navigator.hardwareConcurrency);
+      assert.equal(shown, `threads ${cores}`);
+      assert.equal(await s.page.evaluate(() => crossOriginIsolated), true);
+      const threaded = await parallelCheck(s.page);
+      assert.deepEqual(bits(threaded.values), bits(single.values));
+      assert.deepEqual(s.offOrigin, []);
+    } finally {
+      await s.close();
+    }
+  });
+
+  test('cancel ends a job cleanly and progress arrives', async () => {
+    const s = await open({ coi: true, sw: false });
+    try {
+      await s.page.goto(s.url);
+      await engineText(s.page);
+      const r = await s.page.evaluate(async () => {
+        const ctl = new AbortController();
+        const seen = [];
+        const p = globalThis.olleyEngine.call('countdown', { steps: 1000, stepMs: 5 }, {
+          signal: ctl.signal,
+          onProgress: (e) => { seen.push(e.step); if (e.step === 5) ctl.abort(); },
+        });
+        const res = await p;
+        const after = await globalThis.olleyEngine.call('parallelCheck', { points: 2, steps: 10 });
+        return { res, seen: seen.length, after: after.values.length };
+      });
+      assert.equal(r.res.cancelled, true);
+      assert.ok(r.res.done >= 5 && r.res.done < 1000, `stopped at ${r.res.done}`);
+      assert.equal(r.after, 2, 'the worker still serves calls after a cancel');
+    } finally {
+      await s.close();
+    }
+  });
+});

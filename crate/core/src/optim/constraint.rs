@@ -1,0 +1,128 @@
+//! Constraint handling and the total order every selection in this module uses.
+//!
+//! Every design gets a *rank* (front index, 0 best) and, inside its front, ties are broken by
+//! penalty and crowding. Two methods (documented in docs/optimizer.md):
+//!
+//! * [`ConstraintHandling::Penalty`] — the paper's soft-constraint method (section 5: "non-dominant
+//!   solution with minimal violation of constraint or minimal penalty values will be selected").
+//!   Fronts are the non-dominated sort on the objectives alone; inside a front, smaller V is
+//!   preferred first and crowding distance decides among equal V (e.g. all feasible, V = 0).
+//!   The same order drives truncation of the last front and the tournament.
+//! * [`ConstraintHandling::FeasibilityFirst`] — Deb's rules (Deb 2000; NSGA-II's constrained
+//!   domination): feasible designs are sorted by Pareto dominance; every infeasible design ranks
+//!   below all feasible ones, ordered by V alone (equal V share a front).
+//!
+//! Invalid designs (failed evaluation, non-finite values — see [`Evaluation::sanitised`]) rank
+//! below every valid design under both methods, in one last front, in their original order; they
+//! never enter a dominance comparison, so NaN can never reach a sort.
+
+use super::problem::Evaluation;
+use serde::{Deserialize, Serialize};
+
+/// How penalties V influence ranking.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ConstraintHandling {
+    /// The paper's soft constraint: dominance on objectives, then least V within a front.
+    #[default]
+    Penalty,
+    /// Deb's feasibility-first rules.
+    FeasibilityFirst,
+}
+
+/// Fronts of a set of evaluations under a constraint method, best first (indices into `evals`).
+pub fn fronts(evals: &[&Evaluation], method: ConstraintHandling) -> Vec<Vec<usize>> {
+    let (valid, invalid): (Vec<usize>, Vec<usize>) = (0..evals.len()).partition(|&i| evals[i].is_valid());
+    let mut out = match method {
+        ConstraintHandling::Penalty => sort_subset(evals, &valid),
+        ConstraintHandling::FeasibilityFirst => {
+            let (feasible, infeasible): (Vec<usize>, Vec<usize>) =
+                valid.iter().partition(|&&i| evals[i].penalty == 0.0);
+            let mut f = sort_subset(evals, &feasible);
+            f.extend(penalty_levels(evals, &infeasible));
+            f
+        }
+    };
+    if !invalid.is_empty() {
+        out.push(invalid);
+    }
+    out
+}
+
+/// Non-dominated fronts of a subset, mapped back to indices of `evals`.
+fn sort_subset(evals: &[&Evaluation], subset: &[usize]) -> Vec<Vec<usize>> {
+    let pts: Vec<&[f64]> = subset.iter().map(|&i| evals[i].objectives.as_slice()).collect();
+    super::sorting::non_dominated_fronts(&pts)
+        .into_iter()
+        .map(|f| f.into_iter().map(|j| subset[j]).collect())
+        .collect()
+}
+
+/// Infeasible designs grouped by equal V, ascending.
+fn penalty_levels(evals: &[&Evaluation], subset: &[usize]) -> Vec<Vec<usize>> {
+    let mut s = subset.to_vec();
+    s.sort_by(|&a, &b| evals[a].penalty.total_cmp(&evals[b].penalty).then(a.cmp(&b)));
+    let mut out: Vec<Vec<usize>> = Vec::new();
+    for i in s {
+        match out.last_mut() {
+            Some(f) if evals[f[0]].penalty == evals[i].penalty => f.push(i),
+            _ => out.push(vec![i]),
+        }
+    }
+    out
+}
+
+/// How to cut the last front down to size.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Truncation {
+    /// Remove the least crowded one at a time, recomputing distances (RM-MEDA).
+    Recomputed,
+    /// Sort once by crowding distance, keep the largest (NSGA-II, Deb 2002).
+    OneShot,
+}
+
+/// Environmental selection: picks `n` of `evals` (indices) — whole fronts while they fit, then the
+/// last front cut down. Under the penalty method the last front keeps its smallest-V members
+/// first; crowding reduces only the group tied at the cut-off V (for unconstrained problems:
+/// the whole front). Returns indices and their ranks.
+pub fn select(evals: &[&Evaluation], n: usize, method: ConstraintHandling, trunc: Truncation) -> Vec<(usize, usize)> {
+    let mut chosen = Vec::with_capacity(n);
+    for (rank, front) in fronts(evals, method).into_iter().enumerate() {
+        let room = n - chosen.len();
+        if room == 0 {
+            break;
+        }
+        if front.len() <= room {
+            chosen.extend(front.into_iter().map(|i| (i, rank)));
+            continue;
+        }
+        chosen.extend(cut_front(evals, &front, room, trunc).into_iter().map(|i| (i, rank)));
+    }
+    chosen
+}
+
+/// Keeps `room` members of one front: least V first, crowding among those tied at the cut.
+fn cut_front(evals: &[&Evaluation], front: &[usize], room: usize, trunc: Truncation) -> Vec<usize> {
+    if !evals[front[0]].is_valid() {
+        return front[..room].to_vec();
+    }
+    let mut by_v = front.to_vec();
+    by_v.sort_by(|&a, &b| evals[a].penalty.total_cmp(&evals[b].penalty).then(a.cmp(&b)));
+    let cut_v = evals[by_v[room - 1]].penalty;
+    let mut keep: Vec<usize> = by_v.iter().copied().filter(|&i| evals[i].penalty < cut_v).collect();
+    let tied: Vec<usize> = front.iter().copied().filter(|&i| evals[i].penalty == cut_v).collect();
+    let pts: Vec<&[f64]> = evals.iter().map(|e| e.objectives.as_slice()).collect();
+    let want = room - keep.len();
+    match trunc {
+        Truncation::Recomputed => keep.extend(super::sorting::reduce_by_crowding(&pts, &tied, want)),
+        Truncation::OneShot => {
+            let sub: Vec<&[f64]> = tied.iter().map(|&i| pts[i]).collect();
+            let d = super::sorting::crowding_distance(&sub);
+            let mut order: Vec<usize> = (0..tied.len()).collect();
+            order.sort_by(|&a, &b| d[b].total_cmp(&d[a]).then(a.cmp(&b)));
+            keep.extend(order[..want].iter().map(|&j| tied[j]));
+        }
+    }
+    keep.sort_unstable();
+    keep
+}

@@ -1,0 +1,219 @@
+//! The step-wise engine: initialise, step one generation at a time, inspect, checkpoint.
+//!
+//! The whole state (configuration, population, RNG stream position, counters) is one serde value;
+//! serialising after any generation and deserialising later continues with exactly the numbers
+//! an uninterrupted run would have produced (tested). Randomness is consumed only on the calling
+//! thread; evaluations run in parallel but are collected in order, so results do not depend on
+//! the thread count.
+
+use super::constraint::{self, ConstraintHandling, Truncation};
+use super::nsga2::{self, Nsga2Config};
+use super::population::{GenerationReport, Individual};
+use super::problem::{evaluate_batch, validate_problem, Evaluation, Problem};
+use super::rm_meda::{self, RmMedaConfig};
+use crate::{OlleyError, Result};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+/// Which algorithm, with its parameters.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "name", rename_all = "snake_case")]
+pub enum Algorithm {
+    RmMeda(RmMedaConfig),
+    Nsga2(Nsga2Config),
+}
+
+/// Engine configuration.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct OptimizerConfig {
+    pub algorithm: Algorithm,
+    /// Population size N (also offspring per generation).
+    pub population: usize,
+    pub constraints: ConstraintHandling,
+    pub seed: u64,
+}
+
+impl OptimizerConfig {
+    /// RM-MEDA with the paper's defaults (K = 5).
+    pub fn rm_meda(population: usize, seed: u64) -> Self {
+        Self { algorithm: Algorithm::RmMeda(RmMedaConfig::default()), population, constraints: ConstraintHandling::Penalty, seed }
+    }
+
+    /// NSGA-II with pymoo's defaults.
+    pub fn nsga2(population: usize, seed: u64) -> Self {
+        Self { algorithm: Algorithm::Nsga2(Nsga2Config::default()), population, constraints: ConstraintHandling::Penalty, seed }
+    }
+
+    fn validate(&self) -> Result<()> {
+        if self.population < 2 {
+            return Err(OlleyError::validation("population", "must be at least 2"));
+        }
+        match &self.algorithm {
+            Algorithm::RmMeda(c) => c.validate(self.population),
+            Algorithm::Nsga2(c) => c.validate(),
+        }
+    }
+}
+
+/// The optimizer and its full, serialisable state.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Optimizer {
+    config: OptimizerConfig,
+    rng: ChaCha8Rng,
+    population: Vec<Individual>,
+    generation: usize,
+    evaluations: usize,
+}
+
+impl Optimizer {
+    /// A fresh optimizer; the RNG is seeded from `config.seed`.
+    pub fn new(config: OptimizerConfig) -> Result<Self> {
+        config.validate()?;
+        let rng = ChaCha8Rng::seed_from_u64(config.seed);
+        Ok(Self { config, rng, population: Vec::new(), generation: 0, evaluations: 0 })
+    }
+
+    pub fn config(&self) -> &OptimizerConfig {
+        &self.config
+    }
+    /// Current population (after initialisation: exactly `config.population` members).
+    pub fn population(&self) -> &[Individual] {
+        &self.population
+    }
+    pub fn generation(&self) -> usize {
+        self.generation
+    }
+    pub fn evaluations(&self) -> usize {
+        self.evaluations
+    }
+    /// Valid rank-0 members (the current approximation of the Pareto set).
+    pub fn non_dominated(&self) -> Vec<&Individual> {
+        self.population.iter().filter(|i| i.rank == 0 && i.evaluation.is_valid()).collect()
+    }
+
+    /// Initialises from explicit points (e.g. a preselected Sobol DOE). More points than the
+    /// population are reduced by the engine's selection; fewer are topped up with uniform random
+    /// points. Points must lie inside the bounds.
+    pub fn initialise<P: Problem + ?Sized>(&mut self, problem: &P, points: Vec<Vec<f64>>) -> Result<GenerationReport> {
+        validate_problem(problem)?;
+        check_points(problem, &points)?;
+        let mut points = points;
+        while points.len() < self.config.population {
+            let p = random_point(problem.bounds(), &mut self.rng);
+            points.push(p);
+        }
+        let evals = evaluate_batch(problem, &points);
+        self.initialise_evaluated(problem, points, evals)
+    }
+
+    /// Initialises from points that are already evaluated (no evaluation is repeated; they are
+    /// counted in `evaluations`). Must hold at least `config.population` points.
+    pub fn initialise_evaluated<P: Problem + ?Sized>(
+        &mut self,
+        problem: &P,
+        points: Vec<Vec<f64>>,
+        evaluations: Vec<Evaluation>,
+    ) -> Result<GenerationReport> {
+        validate_problem(problem)?;
+        check_points(problem, &points)?;
+        if points.len() != evaluations.len() || points.len() < self.config.population {
+            return Err(OlleyError::invalid_argument(format!(
+                "initial population: {} points, {} evaluations, need at least {}",
+                points.len(),
+                evaluations.len(),
+                self.config.population
+            )));
+        }
+        let m = problem.n_obj();
+        let pool: Vec<Individual> = points
+            .into_iter()
+            .zip(evaluations)
+            .map(|(x, e)| Individual { x, evaluation: e.sanitised(m), rank: 0 })
+            .collect();
+        self.evaluations += pool.len();
+        self.population = self.select(pool);
+        self.generation = 0;
+        Ok(self.report())
+    }
+
+    /// Random uniform initial population (the benchmark default).
+    pub fn initialise_random<P: Problem + ?Sized>(&mut self, problem: &P) -> Result<GenerationReport> {
+        self.initialise(problem, Vec::new())
+    }
+
+    /// One generation: N offspring, evaluated in parallel, environmental selection.
+    pub fn step<P: Problem + ?Sized>(&mut self, problem: &P) -> Result<GenerationReport> {
+        if self.population.is_empty() {
+            return Err(OlleyError::invalid_argument("step before initialise"));
+        }
+        let bounds = problem.bounds();
+        let n = self.config.population;
+        let offspring = match &self.config.algorithm {
+            Algorithm::RmMeda(c) => rm_meda::offspring(c, &self.population, bounds, problem.n_obj(), n, &mut self.rng),
+            Algorithm::Nsga2(c) => nsga2::offspring(c, &self.population, bounds, self.config.constraints, n, &mut self.rng),
+        };
+        let evals = evaluate_batch(problem, &offspring);
+        self.evaluations += offspring.len();
+        let mut pool = std::mem::take(&mut self.population);
+        pool.extend(offspring.into_iter().zip(evals).map(|(x, evaluation)| Individual { x, evaluation, rank: 0 }));
+        self.population = self.select(pool);
+        self.generation += 1;
+        Ok(self.report())
+    }
+
+    /// Statistics of the current population.
+    pub fn report(&self) -> GenerationReport {
+        GenerationReport::of(&self.population, self.generation, self.evaluations)
+    }
+
+    fn select(&self, pool: Vec<Individual>) -> Vec<Individual> {
+        let trunc = match self.config.algorithm {
+            Algorithm::RmMeda(_) => Truncation::Recomputed,
+            Algorithm::Nsga2(_) => Truncation::OneShot,
+        };
+        let evals: Vec<&Evaluation> = pool.iter().map(|i| &i.evaluation).collect();
+        let picked = constraint::select(&evals, self.config.population, self.config.constraints, trunc);
+        let mut slots: Vec<Option<Individual>> = pool.into_iter().map(Some).collect();
+        picked
+            .into_iter()
+            .map(|(i, rank)| {
+                let mut ind = slots[i].take().expect("selection picks each index once");
+                ind.rank = rank;
+                ind
+            })
+            .collect()
+    }
+}
+
+/// The study's preselection: indices of the `n` best of a pool ("non-dominated rank, then least
+/// penalty", crowding among ties), under a constraint method.
+pub fn preselect(evaluations: &[Evaluation], n: usize, method: ConstraintHandling) -> Vec<usize> {
+    let refs: Vec<&Evaluation> = evaluations.iter().collect();
+    let mut idx: Vec<usize> = constraint::select(&refs, n.min(refs.len()), method, Truncation::Recomputed).into_iter().map(|(i, _)| i).collect();
+    idx.sort_unstable();
+    idx
+}
+
+fn check_points<P: Problem + ?Sized>(problem: &P, points: &[Vec<f64>]) -> Result<()> {
+    let b = problem.bounds();
+    for (k, p) in points.iter().enumerate() {
+        if p.len() != b.len() {
+            return Err(OlleyError::validation(format!("initial[{k}]"), format!("{} values, {} variables", p.len(), b.len())));
+        }
+        for (i, (&v, &(lo, hi))) in p.iter().zip(b).enumerate() {
+            if !(v >= lo && v <= hi) {
+                return Err(OlleyError::validation(format!("initial[{k}][{i}]"), format!("{v} outside [{lo}, {hi}]")));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// A uniform random point inside the bounds.
+pub fn random_point(bounds: &[(f64, f64)], rng: &mut ChaCha8Rng) -> Vec<f64> {
+    bounds.iter().map(|&(lo, hi)| super::rng::uniform_in(rng, lo, hi)).collect()
+}
+
+#[cfg(test)]
+mod tests;

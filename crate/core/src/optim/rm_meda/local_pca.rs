@@ -1,0 +1,103 @@
+//! Local PCA (Kambhatla & Leen 1997) as used by RM-MEDA (Zhang, Zhou & Jin 2008, §III-B):
+//! partition the population into K clusters, each modelled by the affine (m−1)-dimensional
+//! principal subspace through its mean; assign each point to the cluster whose subspace is
+//! nearest, refit, and repeat until the partition stops changing (capped).
+
+use super::eigen::{dot, principal_components};
+use crate::optim::rng::{below, permutation};
+use rand_chacha::ChaCha8Rng;
+
+/// One cluster's fitted model.
+#[derive(Clone, Debug)]
+pub struct Cluster {
+    pub members: Vec<usize>,
+    pub mean: Vec<f64>,
+    /// Leading orthonormal principal directions, at most `latent` (fewer when the cluster's data
+    /// has lower rank, e.g. fewer than m points).
+    pub directions: Vec<Vec<f64>>,
+    /// All n eigenvalues of the cluster covariance, descending (zeros beyond the data rank).
+    pub eigenvalues: Vec<f64>,
+}
+
+impl Cluster {
+    fn fit(data: &[Vec<f64>], members: Vec<usize>, latent: usize) -> Self {
+        let n = data[0].len();
+        let s = members.len() as f64;
+        let mut mean = vec![0.0; n];
+        for &i in &members {
+            mean.iter_mut().zip(&data[i]).for_each(|(m, x)| *m += x);
+        }
+        mean.iter_mut().for_each(|m| *m /= s);
+        if members.len() < 2 {
+            // A singleton: the subspace degenerates to its point (distance = Euclidean).
+            return Self { members, mean, directions: Vec::new(), eigenvalues: vec![0.0; n] };
+        }
+        let centred: Vec<Vec<f64>> = members.iter().map(|&i| data[i].iter().zip(&mean).map(|(x, m)| x - m).collect()).collect();
+        let (eigenvalues, directions) = principal_components(&centred, latent);
+        Self { members, mean, directions, eigenvalues }
+    }
+
+    /// Squared distance from x to the affine principal subspace: ‖d‖² − Σᵢ (d·Uᵢ)², d = x − x̄.
+    pub fn distance2(&self, x: &[f64]) -> f64 {
+        let d: Vec<f64> = x.iter().zip(&self.mean).map(|(a, b)| a - b).collect();
+        let mut r = dot(&d, &d);
+        for u in &self.directions {
+            let p = dot(&d, u);
+            r -= p * p;
+        }
+        r.max(0.0)
+    }
+}
+
+/// Result of local PCA: clusters plus how many assignment passes it took.
+pub struct Partition {
+    pub clusters: Vec<Cluster>,
+    pub iterations: usize,
+    pub converged: bool,
+}
+
+/// Partitions `data` (N points, N ≥ K) into `k` clusters with `latent`-dimensional subspaces.
+///
+/// Initialisation: K distinct random points as 0-dimensional subspaces (paper: "through a randomly
+/// chosen point"). A cluster left empty by an assignment is re-seeded at a random point (the
+/// paper is silent; without it K would silently shrink). Ties go to the lower cluster index.
+pub fn local_pca(data: &[Vec<f64>], k: usize, latent: usize, max_iterations: usize, rng: &mut ChaCha8Rng) -> Partition {
+    let n_pts = data.len();
+    let seeds = permutation(rng, n_pts);
+    let mut clusters: Vec<Cluster> = seeds[..k].iter().map(|&i| Cluster::fit(data, vec![i], latent)).collect();
+    let mut assignment: Vec<usize> = vec![usize::MAX; n_pts];
+    for iteration in 1..=max_iterations {
+        let new = assign(data, &clusters);
+        if new == assignment {
+            return Partition { clusters, iterations: iteration, converged: true };
+        }
+        assignment = new;
+        clusters = refit(data, &assignment, k, latent, rng);
+    }
+    Partition { clusters, iterations: max_iterations, converged: false }
+}
+
+fn assign(data: &[Vec<f64>], clusters: &[Cluster]) -> Vec<usize> {
+    data.iter()
+        .map(|x| {
+            let mut best = (0, f64::INFINITY);
+            for (j, c) in clusters.iter().enumerate() {
+                let d = c.distance2(x);
+                if d < best.1 {
+                    best = (j, d);
+                }
+            }
+            best.0
+        })
+        .collect()
+}
+
+fn refit(data: &[Vec<f64>], assignment: &[usize], k: usize, latent: usize, rng: &mut ChaCha8Rng) -> Vec<Cluster> {
+    (0..k)
+        .map(|j| {
+            let members: Vec<usize> = (0..data.len()).filter(|&i| assignment[i] == j).collect();
+            let members = if members.is_empty() { vec![below(rng, data.len())] } else { members };
+            Cluster::fit(data, members, latent)
+        })
+        .collect()
+}

@@ -1,0 +1,118 @@
+//! RM-MEDA: Regularity Model-based Multiobjective Estimation of Distribution Algorithm
+//! (Q. Zhang, A. Zhou, Y. Jin, IEEE TEVC 12(1):41–63, 2008).
+//!
+//! Each generation: local PCA of the population into K clusters of (m−1)-dimensional principal
+//! subspaces ([`local_pca`]), a uniform-box-plus-Gaussian model per cluster ([`model`]), N
+//! offspring sampled from it, repaired into the bounds; selection (in the engine) is
+//! non-dominated sorting with the last front reduced one by one by recomputed crowding.
+//! Every deviation from the paper is a documented robustness floor, see docs/optimizer.md.
+
+pub mod eigen;
+pub mod local_pca;
+pub mod model;
+
+use super::population::Individual;
+use super::rng::uniform_in;
+use crate::{OlleyError, Result};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+/// How a sampled variable outside its bounds is brought back.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Repair {
+    /// Reset to a uniform random value inside the bounds (the paper, §III-C).
+    Random,
+    /// Clamp to the violated bound.
+    Clamp,
+}
+
+/// RM-MEDA parameters.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct RmMedaConfig {
+    /// Number of clusters K (paper: 5).
+    pub clusters: usize,
+    /// Box extension at each end, as a fraction of the range (paper: 0.25).
+    pub extension: f64,
+    /// Cap on local-PCA assignment passes (the paper iterates to convergence).
+    pub max_pca_iterations: usize,
+    pub repair: Repair,
+    /// Model the population in bound-normalised coordinates (x − lo)/(hi − lo). Off in the paper;
+    /// recommended when variables have different units (a suspension study), because PCA is not
+    /// scale-invariant.
+    pub normalise: bool,
+    /// Noise variance floor as a fraction of the squared mean bound width (see docs).
+    pub noise_floor: f64,
+}
+
+impl Default for RmMedaConfig {
+    fn default() -> Self {
+        Self { clusters: 5, extension: 0.25, max_pca_iterations: 50, repair: Repair::Random, normalise: false, noise_floor: 1e-10 }
+    }
+}
+
+impl RmMedaConfig {
+    pub(crate) fn validate(&self, population: usize) -> Result<()> {
+        if self.clusters == 0 {
+            return Err(OlleyError::validation("algorithm.clusters", "must be at least 1"));
+        }
+        if population < 2 * self.clusters {
+            return Err(OlleyError::validation(
+                "population",
+                format!("RM-MEDA needs a population of at least 2·K = {} (got {population})", 2 * self.clusters),
+            ));
+        }
+        if !(self.extension >= 0.0 && self.extension.is_finite()) || !(self.noise_floor >= 0.0 && self.noise_floor.is_finite()) {
+            return Err(OlleyError::validation("algorithm", "extension and noise_floor must be finite and >= 0"));
+        }
+        Ok(())
+    }
+}
+
+/// N offspring from the RM-MEDA model of the population.
+///
+/// Only valid members are modelled (a failed design carries no information about the Pareto
+/// set); with fewer than K valid members everything is used.
+pub fn offspring(cfg: &RmMedaConfig, pop: &[Individual], bounds: &[(f64, f64)], n_obj: usize, n: usize, rng: &mut ChaCha8Rng) -> Vec<Vec<f64>> {
+    let valid: Vec<&Individual> = pop.iter().filter(|i| i.evaluation.is_valid()).collect();
+    let members: Vec<&Individual> = if valid.len() >= cfg.clusters.max(2) { valid } else { pop.iter().collect() };
+    let to_model = |x: &[f64]| -> Vec<f64> {
+        if cfg.normalise {
+            x.iter().zip(bounds).map(|(v, (lo, hi))| (v - lo) / (hi - lo)).collect()
+        } else {
+            x.to_vec()
+        }
+    };
+    let data: Vec<Vec<f64>> = members.iter().map(|i| to_model(&i.x)).collect();
+    let latent = n_obj.saturating_sub(1).max(1).min(data[0].len());
+    let k = cfg.clusters.min(data.len());
+    let part = local_pca::local_pca(&data, k, latent, cfg.max_pca_iterations, rng);
+    let width2 = if cfg.normalise { 1.0 } else { let w = bounds.iter().map(|(lo, hi)| hi - lo).sum::<f64>() / bounds.len() as f64; w * w };
+    let boxes = model::boxes(&data, &part.clusters, latent, cfg.extension, cfg.noise_floor * width2);
+    let cumulative = model::cumulative_volumes(&boxes);
+    (0..n)
+        .map(|_| {
+            let mut x = model::sample(&boxes, &cumulative, rng);
+            if cfg.normalise {
+                x.iter_mut().zip(bounds).for_each(|(v, (lo, hi))| *v = lo + *v * (hi - lo));
+            }
+            repair(&mut x, bounds, cfg.repair, rng);
+            x
+        })
+        .collect()
+}
+
+fn repair(x: &mut [f64], bounds: &[(f64, f64)], how: Repair, rng: &mut ChaCha8Rng) {
+    for (v, &(lo, hi)) in x.iter_mut().zip(bounds) {
+        if *v < lo || *v > hi || !v.is_finite() {
+            *v = match how {
+                Repair::Random => uniform_in(rng, lo, hi),
+                Repair::Clamp => if *v < lo || v.is_nan() { lo } else { hi },
+            };
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,89 @@
+//! RM-MEDA's probability model and sampling (Zhang, Zhou & Jin 2008, §III-B/C).
+//!
+//! Cluster j: ζ uniform on the hyper-rectangle of the members' projections on the first m−1
+//! principal directions, **per axis** a_i = min (x − x̄)ᵀUᵢ, b_i = max, widened by 25 % of b_i − a_i
+//! at each end; ε ~ N(0, σ_j I) with σ_j = (λ_m + … + λ_n)/(n − m + 1), the mean of the
+//! discarded eigenvalues. An offspring picks cluster j with probability vol_j / Σ vol.
+
+use super::local_pca::Cluster;
+use crate::optim::rng::{normal, uniform, uniform_in};
+use rand_chacha::ChaCha8Rng;
+
+/// A fitted cluster ready for sampling.
+#[derive(Clone, Debug)]
+pub struct SamplingBox {
+    pub mean: Vec<f64>,
+    pub directions: Vec<Vec<f64>>,
+    /// Extended box per latent axis, `lower[i] ≤ upper[i]`, one per direction.
+    pub lower: Vec<f64>,
+    pub upper: Vec<f64>,
+    /// Noise standard deviation √σ_j (after the floor).
+    pub noise_sd: f64,
+    /// Volume used for the cluster choice (after the floor).
+    pub volume: f64,
+}
+
+/// Builds the sampling boxes. `latent` = m − 1; `extension` = 0.25 in the paper;
+/// `noise_floor_var` is the smallest σ_j allowed (see docs/optimizer.md).
+pub fn boxes(data: &[Vec<f64>], clusters: &[Cluster], latent: usize, extension: f64, noise_floor_var: f64) -> Vec<SamplingBox> {
+    let n = data[0].len();
+    let mut out: Vec<SamplingBox> = clusters
+        .iter()
+        .map(|c| {
+            let (mut lower, mut upper) = (Vec::new(), Vec::new());
+            for u in &c.directions {
+                let proj = c.members.iter().map(|&i| data[i].iter().zip(&c.mean).zip(u).map(|((x, m), w)| (x - m) * w).sum::<f64>());
+                let (a, b) = proj.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), t| (lo.min(t), hi.max(t)));
+                let w = b - a;
+                lower.push(a - extension * w);
+                upper.push(b + extension * w);
+            }
+            let discarded = if n > latent { c.eigenvalues[latent..].iter().sum::<f64>() / (n - latent) as f64 } else { 0.0 };
+            let var = if c.members.len() < 2 { 0.0 } else { discarded };
+            SamplingBox { mean: c.mean.clone(), directions: c.directions.clone(), lower, upper, noise_sd: var.max(noise_floor_var).sqrt(), volume: 0.0 }
+        })
+        .collect();
+    set_volumes(&mut out, latent);
+    out
+}
+
+/// vol_j = Π over all m−1 axes of max(width, δ), δ = 10⁻⁶ × the widest axis of any cluster.
+/// Missing axes (a degenerate cluster with fewer directions than m−1) count as width 0 → δ.
+/// Without δ one degenerate axis zeroes a whole cluster; with it a degenerate cluster is merely
+/// very unlikely. If every width is zero the clusters are chosen with equal probability.
+fn set_volumes(boxes: &mut [SamplingBox], latent: usize) {
+    let widest = boxes.iter().flat_map(|b| b.lower.iter().zip(&b.upper).map(|(l, u)| u - l)).fold(0.0, f64::max);
+    let delta = 1e-6 * widest;
+    for b in boxes.iter_mut() {
+        b.volume = if widest > 0.0 {
+            (0..latent).map(|i| if i < b.lower.len() { (b.upper[i] - b.lower[i]).max(delta) } else { delta }).product()
+        } else {
+            1.0
+        };
+    }
+}
+
+/// Draws one point: pick a cluster by volume, a uniform latent point, map back, add noise.
+pub fn sample(boxes: &[SamplingBox], cumulative: &[f64], rng: &mut ChaCha8Rng) -> Vec<f64> {
+    let r = uniform(rng) * cumulative[cumulative.len() - 1];
+    let j = cumulative.iter().position(|&c| r < c).unwrap_or(cumulative.len() - 1);
+    let b = &boxes[j];
+    let mut x = b.mean.clone();
+    for ((u, &lo), &hi) in b.directions.iter().zip(&b.lower).zip(&b.upper) {
+        let t = uniform_in(rng, lo, hi);
+        x.iter_mut().zip(u).for_each(|(xi, ui)| *xi += t * ui);
+    }
+    for xi in x.iter_mut() {
+        *xi += b.noise_sd * normal(rng);
+    }
+    x
+}
+
+/// Running sums of the volumes (for the roulette choice).
+pub fn cumulative_volumes(boxes: &[SamplingBox]) -> Vec<f64> {
+    let mut acc = 0.0;
+    boxes.iter().map(|b| {
+        acc += b.volume;
+        acc
+    }).collect()
+}

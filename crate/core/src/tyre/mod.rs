@@ -1,9 +1,28 @@
 //! Tyre models: Pacejka Magic Formula from `.tir` property files, and a linear tyre.
 //!
-//! Sign conventions follow ISO 8855 / the MF-Tyre manual in the tyre's own axes: slip angle α
-//! positive when the wheel points left of its velocity gives negative Fy … see each model's docs.
+//! Sign conventions (both models; ISO 8855 / TYDEX W-axes of the tyre, as MF-Tyre files use):
+//! x along the wheel heading in the road plane, y left, z up; forces act on the tyre.
+//! - κ = −(Vx − Ω·Re)/|Vx|: driving → κ > 0 → Fx > 0.
+//! - α = atan(Vsy/|Vx|), Vsy the contact point's lateral velocity in tyre axes. A wheel pointing
+//!   to the LEFT of its path has α < 0 and Fy > 0; Fy ≈ −C_α·α for small α.
+//! - γ (inclination) > 0 when the top of the wheel leans to the right (−y); camber thrust pushes
+//!   towards the lean, so γ > 0 → Fy < 0. On a car: left wheel γ = −camber, right wheel
+//!   γ = +camber (camber < 0 = top inboard).
+//! - Mz about +z; the aligning moment turns the wheel towards its path (α > 0 → Mz > 0).
+//!
+//! [`from_spec`] builds the model named in the vehicle file. Details: docs/tyre.md.
 
+use crate::vehicle::spec::{TyreModel, TyreSpec};
+use crate::{OlleyError, Result};
 use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
+
+pub mod linear;
+pub mod magic_formula;
+pub mod tir;
+
+pub use linear::LinearTyre;
+pub use magic_formula::MagicFormula;
 
 /// What a tyre model needs at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -35,6 +54,43 @@ pub trait TyreForceModel: Send + Sync {
     fn forces(&self, input: &TyreInput) -> TyreForces;
     /// Lateral relaxation length (m) at load `fz`; 0 means no lag.
     fn relaxation_length(&self, fz: f64) -> f64;
-    /// Cornering stiffness dFy/dα at α = 0 (N/rad) at load `fz` and zero camber.
+    /// Cornering stiffness C_α = −∂Fy/∂α at α = 0 (N/rad, positive: Fy ≈ −C_α·α) at load `fz`
+    /// and zero camber.
     fn cornering_stiffness(&self, fz: f64) -> f64;
+}
+
+/// Tyre property files shipped with Olley, by `builtin:` name.
+pub const BUILTIN_TIR: &[(&str, &str)] = &[("olley_205_55r16", include_str!("../../data/tyres/olley_205_55r16.tir"))];
+
+/// The text of a `.tir` given as in the vehicle file: `builtin:<name>` or the file's full text.
+pub fn resolve_tir(tir: &str) -> Result<&str> {
+    match tir.trim().strip_prefix("builtin:") {
+        Some(name) => BUILTIN_TIR.iter().find(|(n, _)| *n == name.trim()).map(|(_, t)| *t).ok_or_else(|| {
+            let known: Vec<&str> = BUILTIN_TIR.iter().map(|(n, _)| *n).collect();
+            OlleyError::validation("tyre.model.tir", format!("unknown built-in tyre '{name}' (known: {})", known.join(", ")))
+        }),
+        None => Ok(tir),
+    }
+}
+
+/// The Magic Formula tyre of a `tir` string; built-in files are parsed once per process.
+pub fn magic_formula(tir: &str) -> Result<MagicFormula> {
+    static CACHE: [OnceLock<Result<MagicFormula>>; 1] = [OnceLock::new()];
+    let text = resolve_tir(tir)?;
+    match BUILTIN_TIR.iter().position(|(_, t)| std::ptr::eq(*t, text)) {
+        Some(i) if i < CACHE.len() => CACHE[i].get_or_init(|| MagicFormula::from_tir_text(text)).clone(),
+        _ => MagicFormula::from_tir_text(text),
+    }
+}
+
+/// Builds the tyre force model a vehicle file asks for. The Magic Formula uses its property
+/// file's own R0 and nominal load; the vehicle file's radius and vertical stiffness are for the
+/// vehicle model's vertical tyre.
+pub fn from_spec(spec: &TyreSpec) -> Result<Box<dyn TyreForceModel>> {
+    match &spec.model {
+        TyreModel::MagicFormula { tir } => Ok(Box::new(magic_formula(tir)?)),
+        TyreModel::Linear { cornering_stiffness, longitudinal_stiffness, camber_stiffness, relaxation_length } => {
+            Ok(Box::new(LinearTyre::new(*cornering_stiffness, *longitudinal_stiffness, *camber_stiffness, *relaxation_length)?))
+        }
+    }
 }

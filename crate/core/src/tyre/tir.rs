@@ -1,0 +1,307 @@
+//! Reader and writer for the `.tir` tyre property file (the ASCII format of MF-Tyre, ADAMS PAC2002
+//! and Project Chrono).
+//!
+//! Format, as the MF-Tyre / ADAMS documentation describes it:
+//! - `[SECTION]` headers (e.g. `[UNITS]`, `[MODEL]`, `[DIMENSION]`, `[LATERAL_COEFFICIENTS]`);
+//! - `KEY = value` lines, the value a number (`1.5`, `-3.76e-005`, Fortran `1.0D+03`), a quoted
+//!   string (`'PAC2002'` or `"PAC2002"`) or a bare word;
+//! - comments: whole lines starting with `$` or `!`, and anything after a `$` or `!` that follows a
+//!   value;
+//! - table sections such as `[SHAPE]`: a `{column names}` line followed by rows of numbers.
+//!
+//! Keys are case-insensitive (stored upper-case), unknown keys and sections are kept (so a file
+//! survives a round trip) and ignored by the models. Anything else — a line that is neither, an
+//! unterminated string, a non-finite number, a key given twice in one section — is an
+//! [`OlleyError::Parse`] naming the line and key.
+
+use crate::{OlleyError, Result};
+use std::fmt::Write as _;
+
+/// One value in a `.tir` file.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TirValue {
+    Number(f64),
+    Text(String),
+}
+
+/// One `KEY = value` line.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TirEntry {
+    /// Upper-case key.
+    pub key: String,
+    pub value: TirValue,
+    /// 1-based line number in the source (0 for entries added in code).
+    pub line: usize,
+}
+
+/// One `[SECTION]` with its entries and table rows, in file order.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TirSection {
+    /// Upper-case section name without brackets ("" for lines before the first header).
+    pub name: String,
+    pub entries: Vec<TirEntry>,
+    /// Table header (`{radial width}`) of a table section, without braces.
+    pub table_header: Option<String>,
+    pub table_rows: Vec<Vec<f64>>,
+}
+
+/// A parsed `.tir` file: sections in file order.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TirFile {
+    pub sections: Vec<TirSection>,
+}
+
+fn parse_err(line: usize, message: impl Into<String>) -> OlleyError {
+    OlleyError::parse("tyre property file (.tir)", format!("line {line}: {}", message.into()))
+}
+
+/// Strips a trailing `$` or `!` comment outside quotes.
+fn strip_comment(s: &str) -> &str {
+    let mut quote: Option<char> = None;
+    for (i, c) in s.char_indices() {
+        match quote {
+            Some(q) if c == q => quote = None,
+            Some(_) => {}
+            None if c == '\'' || c == '"' => quote = Some(c),
+            None if c == '$' || c == '!' => return &s[..i],
+            None => {}
+        }
+    }
+    s
+}
+
+/// Parses a number the way Fortran-era tyre tools write them (`1.0D+03` allowed).
+fn parse_number(s: &str) -> Option<f64> {
+    let first = s.chars().next()?;
+    if !(first.is_ascii_digit() || matches!(first, '+' | '-' | '.')) {
+        return None; // keeps "inf"/"nan" words out
+    }
+    let v: f64 = s.replace(['D', 'd'], "e").parse().ok()?;
+    Some(v)
+}
+
+fn parse_value(raw: &str, line: usize, key: &str) -> Result<TirValue> {
+    let raw = raw.trim();
+    if raw.is_empty() {
+        return Err(parse_err(line, format!("{key} has no value")));
+    }
+    let q = raw.chars().next().unwrap_or(' ');
+    if q == '\'' || q == '"' {
+        let rest = &raw[1..];
+        return match rest.find(q) {
+            Some(end) if rest[end + 1..].trim().is_empty() => Ok(TirValue::Text(rest[..end].to_string())),
+            Some(_) => Err(parse_err(line, format!("{key}: text after the closing quote"))),
+            None => Err(parse_err(line, format!("{key}: unterminated string {raw}"))),
+        };
+    }
+    if let Some(v) = parse_number(raw) {
+        if !v.is_finite() {
+            return Err(parse_err(line, format!("{key} = {raw} is not a finite number")));
+        }
+        return Ok(TirValue::Number(v));
+    }
+    if raw.chars().next().is_some_and(|c| c.is_ascii_digit() || matches!(c, '+' | '-' | '.')) {
+        return Err(parse_err(line, format!("{key} = {raw} is not a number")));
+    }
+    if raw.split_whitespace().count() > 1 {
+        return Err(parse_err(line, format!("{key} = {raw}: several words without quotes")));
+    }
+    Ok(TirValue::Text(raw.to_string()))
+}
+
+fn is_key(s: &str) -> bool {
+    !s.is_empty() && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+impl TirFile {
+    /// Parses the text of a `.tir` file.
+    pub fn parse(text: &str) -> Result<TirFile> {
+        let mut file = TirFile { sections: vec![TirSection::default()] };
+        for (i, raw_line) in text.lines().enumerate() {
+            let line = i + 1;
+            let t = raw_line.trim().trim_start_matches('\u{feff}');
+            if t.is_empty() || t.starts_with('$') || t.starts_with('!') {
+                continue;
+            }
+            let t = strip_comment(t).trim();
+            if t.is_empty() {
+                continue;
+            }
+            let sec = file.sections.last_mut().expect("always one section");
+            if let Some(name) = t.strip_prefix('[') {
+                let name = name.strip_suffix(']').ok_or_else(|| parse_err(line, format!("section header {t} lacks ']'")))?;
+                let name = name.trim().to_ascii_uppercase();
+                if !is_key(&name) {
+                    return Err(parse_err(line, format!("bad section name [{name}]")));
+                }
+                file.sections.push(TirSection { name, ..TirSection::default() });
+            } else if let Some(h) = t.strip_prefix('{') {
+                sec.table_header = Some(h.trim_end_matches('}').trim().to_string());
+            } else if let Some((k, v)) = t.split_once('=') {
+                let key = k.trim().to_ascii_uppercase();
+                if !is_key(&key) {
+                    return Err(parse_err(line, format!("bad key '{}'", k.trim())));
+                }
+                if let Some(prev) = sec.entries.iter().find(|e| e.key == key) {
+                    return Err(parse_err(line, format!("{key} is given twice in [{}] (first on line {})", sec.name, prev.line)));
+                }
+                let value = parse_value(v, line, &key)?;
+                sec.entries.push(TirEntry { key, value, line });
+            } else {
+                let row: Option<Vec<f64>> = t.split_whitespace().map(parse_number).collect();
+                match row {
+                    Some(r) if !r.is_empty() && sec.table_header.is_some() && r.iter().all(|x| x.is_finite()) => {
+                        sec.table_rows.push(r)
+                    }
+                    _ => return Err(parse_err(line, format!("expected 'KEY = value', a [SECTION] or a table row, found '{t}'"))),
+                }
+            }
+        }
+        if file.sections[0].entries.is_empty() && file.sections[0].table_rows.is_empty() {
+            file.sections.remove(0);
+        }
+        Ok(file)
+    }
+
+    /// The entry for `key` (case-insensitive) in any section; MF keys are unique across sections.
+    pub fn entry(&self, key: &str) -> Option<&TirEntry> {
+        let key = key.to_ascii_uppercase();
+        self.sections.iter().flat_map(|s| s.entries.iter()).find(|e| e.key == key)
+    }
+
+    /// The entry for `key` in `section`.
+    pub fn entry_in(&self, section: &str, key: &str) -> Option<&TirEntry> {
+        let (section, key) = (section.to_ascii_uppercase(), key.to_ascii_uppercase());
+        self.sections.iter().filter(|s| s.name == section).flat_map(|s| s.entries.iter()).find(|e| e.key == key)
+    }
+
+    /// A numeric value; `Ok(None)` when absent, an error when present but not a number.
+    pub fn number(&self, key: &str) -> Result<Option<f64>> {
+        match self.entry(key) {
+            None => Ok(None),
+            Some(TirEntry { value: TirValue::Number(v), .. }) => Ok(Some(*v)),
+            Some(e) => Err(parse_err(e.line, format!("{} must be a number", e.key))),
+        }
+    }
+
+    /// A numeric value or `default` when absent.
+    pub fn number_or(&self, key: &str, default: f64) -> Result<f64> {
+        Ok(self.number(key)?.unwrap_or(default))
+    }
+
+    /// A text value (numbers are returned as written by `Display`).
+    pub fn text(&self, key: &str) -> Option<String> {
+        self.entry(key).map(|e| match &e.value {
+            TirValue::Text(s) => s.clone(),
+            TirValue::Number(v) => format!("{v}"),
+        })
+    }
+
+    /// Sets (or adds, to `section`) a numeric value — used by tools and tests.
+    pub fn set_number(&mut self, section: &str, key: &str, v: f64) {
+        let (section, key) = (section.to_ascii_uppercase(), key.to_ascii_uppercase());
+        for s in &mut self.sections {
+            if let Some(e) = s.entries.iter_mut().find(|e| e.key == key) {
+                e.value = TirValue::Number(v);
+                return;
+            }
+        }
+        let idx = match self.sections.iter().position(|s| s.name == section) {
+            Some(i) => i,
+            None => {
+                self.sections.push(TirSection { name: section, ..TirSection::default() });
+                self.sections.len() - 1
+            }
+        };
+        self.sections[idx].entries.push(TirEntry { key, value: TirValue::Number(v), line: 0 });
+    }
+
+    /// Writes the file back as `.tir` text. Numbers use Rust's shortest round-trip formatting, so
+    /// `parse(write(f))` reproduces every value bit for bit (comments are not kept).
+    pub fn to_tir_string(&self) -> String {
+        let mut out = String::new();
+        for s in &self.sections {
+            if !s.name.is_empty() {
+                let _ = writeln!(out, "[{}]", s.name);
+            }
+            for e in &s.entries {
+                let v = match &e.value {
+                    TirValue::Number(x) => format!("{x:?}"),
+                    TirValue::Text(t) => format!("'{t}'"),
+                };
+                let _ = writeln!(out, "{:<24} = {v}", e.key);
+            }
+            if let Some(h) = &s.table_header {
+                let _ = writeln!(out, "{{{h}}}");
+            }
+            for r in &s.table_rows {
+                let row: Vec<String> = r.iter().map(|x| format!("{x:?}")).collect();
+                let _ = writeln!(out, " {}", row.join("  "));
+            }
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SAMPLE: &str = "$---- header comment\n[UNITS]\nLENGTH = 'meter' $ comment\n[MODEL]\n\
+        PROPERTY_FILE_FORMAT ='PAC2002'\nUSE_MODE = 4 $Tyre use switch\nTYRESIDE = LEFT\n\
+        [SHAPE]\n{radial width}\n 1.0 0.0\n 0.9 1.0\n[LATERAL_COEFFICIENTS]\nPCY1 = 1.3507\n\
+        pdy1 = 1.0489\nPKY1 = -2.192D+01\nPVY2 = -1.0049e-002 ! trailing comment\n";
+
+    #[test]
+    fn reads_values_strings_tables_and_comments() {
+        let f = TirFile::parse(SAMPLE).unwrap();
+        assert_eq!(f.text("length").as_deref(), Some("meter"));
+        assert_eq!(f.text("TYRESIDE").as_deref(), Some("LEFT"));
+        assert_eq!(f.number("PCY1").unwrap(), Some(1.3507));
+        assert_eq!(f.number("PDY1").unwrap(), Some(1.0489));
+        assert_eq!(f.number("PKY1").unwrap(), Some(-21.92));
+        assert_eq!(f.number("PVY2").unwrap(), Some(-1.0049e-2));
+        assert_eq!(f.number("USE_MODE").unwrap(), Some(4.0));
+        assert_eq!(f.number("PHY1").unwrap(), None);
+        assert_eq!(f.entry_in("SHAPE", "PCY1"), None);
+        let shape = f.sections.iter().find(|s| s.name == "SHAPE").unwrap();
+        assert_eq!(shape.table_rows, vec![vec![1.0, 0.0], vec![0.9, 1.0]]);
+        assert_eq!(f.entry("PKY1").unwrap().line, 15);
+    }
+
+    #[test]
+    fn round_trip_reproduces_every_value() {
+        let mut f = TirFile::parse(SAMPLE).unwrap();
+        f.set_number("LATERAL_COEFFICIENTS", "PEY1", 0.1 + 0.2); // a value with a long expansion
+        f.set_number("ALIGNING_COEFFICIENTS", "QBZ1", 10.904);
+        let back = TirFile::parse(&f.to_tir_string()).unwrap();
+        assert_eq!(back.number("PEY1").unwrap(), Some(0.1 + 0.2));
+        assert_eq!(back.number("QBZ1").unwrap(), Some(10.904));
+        assert_eq!(back.number("PKY1").unwrap(), Some(-21.92));
+        // Same sections, keys and values (line numbers differ).
+        let strip = |f: &TirFile| -> Vec<(String, String, TirValue)> {
+            f.sections.iter().flat_map(|s| s.entries.iter().map(|e| (s.name.clone(), e.key.clone(), e.value.clone()))).collect()
+        };
+        assert_eq!(strip(&f), strip(&back));
+    }
+
+    fn err_text(text: &str) -> String {
+        match TirFile::parse(text) {
+            Err(OlleyError::Parse { message, .. }) => message,
+            other => panic!("expected a parse error, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn malformed_lines_name_line_and_key() {
+        assert!(err_text("[A]\nPCY1 = 1.2.3\n").contains("line 2: PCY1"));
+        assert!(err_text("[A]\nPCY1 = \n").contains("PCY1 has no value"));
+        assert!(err_text("[A]\nNAME = 'open\n").contains("unterminated"));
+        assert!(err_text("[A]\nPCY1 = 1\nPCY1 = 2\n").contains("given twice"));
+        assert!(err_text("[A\n").contains("lacks ']'"));
+        assert!(err_text("[A]\njust some words\n").contains("line 2"));
+        assert!(err_text("[A]\nX = 1e999\n").contains("not a finite"));
+        let f = TirFile::parse("[A]\nX = NaN\n").unwrap(); // a bare word, not a number
+        assert!(f.number("X").is_err());
+    }
+}

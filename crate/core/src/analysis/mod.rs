@@ -10,3 +10,6 @@ pub mod modes;
 pub mod quadrature;
 pub mod quarter_car;
 pub mod ride_spectrum;
+
+#[cfg(test)]
+mod acceptance_tests;

@@ -55,10 +55,11 @@ pub fn ride_metrics(veh: &Vehicle, r: &RideResult, m: &mut BTreeMap<String, f64>
 /// Half-car metrics (mode independent).
 pub fn half_car_metrics(veh: &Vehicle, m: &mut BTreeMap<String, f64>) -> Result<()> {
     let h = half_car(veh)?;
-    m.insert("dynamic_index".into(), h.dynamic_index);
-    m.insert("bounce_frequency_hz".into(), h.bounce_hz);
-    m.insert("pitch_frequency_hz".into(), h.pitch_hz);
-    m.insert("front_rear_ride_rate_ratio".into(), h.ride_rate.0 / h.ride_rate.1);
+    let modes = h.modes()?;
+    m.insert("dynamic_index".into(), h.dynamic_index());
+    m.insert("bounce_frequency_hz".into(), modes.bounce.frequency_hz);
+    m.insert("pitch_frequency_hz".into(), modes.pitch.frequency_hz);
+    m.insert("front_rear_ride_rate_ratio".into(), h.ride_rate_ratio());
     Ok(())
 }
 

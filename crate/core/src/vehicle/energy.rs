@@ -45,7 +45,8 @@ mod tests {
     use super::*;
     use crate::suspension::{CornerKinematics, CornerState};
     use crate::vehicle::default::default_vehicle;
-    use crate::vehicle::ideal::{IdealCorner, LinearTyre};
+    use crate::vehicle::ideal::IdealCorner;
+    use crate::tyre::LinearTyre;
     use crate::vehicle::model::DamperLaw;
     use crate::vehicle::parts::Parts;
     use crate::vehicle::spec::VehicleSpec;
@@ -72,7 +73,7 @@ mod tests {
     }
 
     fn tyre() -> Box<dyn crate::tyre::TyreForceModel> {
-        Box::new(LinearTyre { cornering_stiffness: 6e4, longitudinal_stiffness: 1e5, camber_stiffness: 0.0, relaxation_length: 0.3 })
+        Box::new(LinearTyre::new(6e4, 1e5, 0.0, 0.3).unwrap())
     }
 
     fn undamped(spec: &VehicleSpec, curved: bool) -> Vehicle {

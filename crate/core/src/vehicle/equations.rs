@@ -278,7 +278,10 @@ impl Vehicle {
                 out = (Vector3::new(0.0, 0.0, fz), 0.0, 0.0, 0.0);
                 break;
             }
-            let kappa = (spin * radius - vx) / vref;
+            // Effective rolling radius: the static loaded radius (a real tyre's barely changes
+            // with deflection; the instantaneous loaded radius would turn bounce into slip).
+            let rolling = c.unloaded_radius - c.static_deflection;
+            let kappa = (spin * rolling - vx) / vref;
             let input = TyreInput { fz, kappa, alpha: c.signs.alpha * alpha_lag, gamma: c.signs.gamma * (lean + dlean), vx };
             let f = c.tyre.forces(&input);
             let mz = f.mz * c.signs.mz;

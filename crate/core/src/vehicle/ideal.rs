@@ -1,11 +1,9 @@
 //! Idealised parts for analytic checks and for building a model before (or without) the
 //! hardpoint solver: a corner that travels vertically with a fixed roll-centre height, fixed
-//! motion ratios and a rack-to-steer ratio, no bump steer and no camber change; and a linear
-//! tyre without load sensitivity or aligning moment.
+//! motion ratios and a rack-to-steer ratio, no bump steer and no camber change.
 
 use super::spec::VehicleSpec;
 use crate::suspension::{Axle, CornerKinematics, CornerState};
-use crate::tyre::{TyreForceModel, TyreForces, TyreInput};
 use crate::Result;
 
 
@@ -92,35 +90,5 @@ impl CornerKinematics for IdealCorner {
             arb_displacement: self.arb_ratio * z,
             arb_ratio: self.arb_ratio,
         })
-    }
-}
-
-/// A linear tyre: Fy = Cα·α + Cγ·γ, Fx = Cκ·κ, no aligning moment, zero when lifted off.
-/// α positive when the wheel points left of its velocity (force to the left), γ positive when
-/// the wheel top leans left.
-#[derive(Clone, Debug, PartialEq)]
-pub struct LinearTyre {
-    pub cornering_stiffness: f64,
-    pub longitudinal_stiffness: f64,
-    pub camber_stiffness: f64,
-    pub relaxation_length: f64,
-}
-
-impl TyreForceModel for LinearTyre {
-    fn forces(&self, i: &TyreInput) -> TyreForces {
-        if i.fz <= 0.0 {
-            return TyreForces::default();
-        }
-        TyreForces {
-            fx: self.longitudinal_stiffness * i.kappa,
-            fy: self.cornering_stiffness * i.alpha + self.camber_stiffness * i.gamma,
-            mz: 0.0,
-        }
-    }
-    fn relaxation_length(&self, _fz: f64) -> f64 {
-        self.relaxation_length
-    }
-    fn cornering_stiffness(&self, _fz: f64) -> f64 {
-        self.cornering_stiffness
     }
 }

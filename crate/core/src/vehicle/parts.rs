@@ -3,9 +3,9 @@
 //! design ride height under its static load; tyre static deflections come from the static
 //! corner loads.
 
-use super::ideal::{IdealCorner, LinearTyre};
+use super::ideal::IdealCorner;
 use super::model::{Corner, DamperLaw, TyreSigns, Vehicle, G};
-use super::spec::{DrivenAxle, TyreModel, TyreSpec, VehicleSpec};
+use super::spec::{DrivenAxle, TyreSpec, VehicleSpec};
 use super::validate::validate;
 use crate::suspension::{Axle, AxleCompliance, CornerKinematics};
 use crate::tyre::{TyreForceModel, TyreInput};
@@ -40,29 +40,10 @@ impl Parts {
 
     /// The parts described by `spec`.
     pub fn from_spec(spec: &VehicleSpec) -> Result<Parts> {
-        let t = |s: &TyreSpec| tyre_model(s);
+        let t = |s: &TyreSpec| crate::tyre::from_spec(s);
         let tyres = [t(&spec.front.wheel.tyre)?, t(&spec.front.wheel.tyre)?, t(&spec.rear.wheel.tyre)?, t(&spec.rear.wheel.tyre)?];
         Ok(Parts::ideal(spec, IDEAL_ROLL_CENTRE.0, IDEAL_ROLL_CENTRE.1, tyres))
     }
-}
-
-/// The tyre force model of a spec.
-fn tyre_model(s: &TyreSpec) -> Result<Box<dyn TyreForceModel>> {
-    Ok(match &s.model {
-        TyreModel::Linear { cornering_stiffness, longitudinal_stiffness, camber_stiffness, relaxation_length } => Box::new(LinearTyre {
-            cornering_stiffness: *cornering_stiffness,
-            longitudinal_stiffness: *longitudinal_stiffness,
-            camber_stiffness: *camber_stiffness,
-            relaxation_length: *relaxation_length,
-        }),
-        // Stand-in until the Magic Formula lands: a 205/55 R16-like linear tyre.
-        TyreModel::MagicFormula { .. } => Box::new(LinearTyre {
-            cornering_stiffness: 60e3,
-            longitudinal_stiffness: 150e3,
-            camber_stiffness: 1.5e3,
-            relaxation_length: 0.35,
-        }),
-    })
 }
 
 fn probe_signs(t: &dyn TyreForceModel, fz: f64) -> TyreSigns {

@@ -17,7 +17,7 @@ THREADS_LINK := --shared-memory --import-memory --export=__wasm_init_tls --expor
                 --export=__tls_align --export=__tls_base
 export CHROMEDRIVER ?= /usr/bin/chromedriver
 
-.PHONY: serve test dist bench install wasm wasm-single wasm-threads site test-native test-wasm test-e2e clean
+.PHONY: serve test dist bench install wasm wasm-single wasm-threads site test-native test-wasm test-e2e wasm-tests-mark clean
 
 install:
 	@bash tools/install.sh
@@ -58,6 +58,10 @@ test-native:
 # olley-core's tests as wasm32 in headless Chromium (single flavour: no atomics).
 test-wasm:
 	WASM_BINDGEN_USE_BROWSER=1 WASM_BINDGEN_TEST_TIMEOUT=600 cargo test -p olley-core --target $(WASM)
+
+# Adds the wasm-bindgen-test attribute below every #[test] in olley-core (idempotent; see the script).
+wasm-tests-mark:
+	python3 tools/wasm-tests.py
 
 test-e2e:
 	cd tests && node --test --test-concurrency=1 ./*.spec.mjs

@@ -65,6 +65,7 @@ mod tests {
     use super::*;
 
     #[test]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn runs_everywhere_and_keeps_order() {
         let items: Vec<u64> = (0..1000).collect();
         let out = par_map(&items, |&x| x * x);
@@ -72,6 +73,7 @@ mod tests {
     }
 
     #[test]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn batch_equals_sequential_bit_for_bit() {
         let par = check_batch(16, 500);
         let seq: Vec<f64> = (0..16).map(|i| oscillator_rms(omega_of(i), zeta_of(i), 500, 1e-3, excitation)).collect();
@@ -80,6 +82,7 @@ mod tests {
     }
 
     #[test]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn oscillator_matches_forced_steady_state_amplitude() {
         // u = sin(Ωt): steady amplitude |X| = 1/sqrt((1-r²)² + (2ζr)²), r = Ω/ω; RMS = |X|/√2.
         // 40 s at ζ = 0.2 lets the transient (time constant 1/(ζω) < 1 s) die out fully.

@@ -16,6 +16,11 @@ THREADS_RUSTFLAGS := -C target-feature=+atomics,+bulk-memory -C link-arg=--max-m
 THREADS_LINK := --shared-memory --import-memory --export=__wasm_init_tls --export=__tls_size \
                 --export=__tls_align --export=__tls_base
 export CHROMEDRIVER ?= /usr/bin/chromedriver
+# binaryen's wasm-opt (npm, pinned in web/package-lock.json): ~30% smaller wasm, speed unchanged
+# within noise (docs/build.md). `make dist WASM_OPT=` skips it.
+WASM_OPT ?= web/node_modules/.bin/wasm-opt
+WASM_OPT_FLAGS := -O3 --enable-threads --enable-bulk-memory --enable-nontrapping-float-to-int \
+                  --enable-sign-ext --enable-mutable-globals --enable-multivalue --enable-reference-types
 
 .PHONY: serve test dist bench install wasm wasm-single wasm-threads site test-native test-wasm test-e2e wasm-tests-mark clean
 
@@ -31,12 +36,14 @@ wasm: wasm-single wasm-threads
 wasm-single:
 	cargo build -p olley-wasm --target $(WASM) --release
 	wasm-bindgen --target web --out-dir build/pkg/single target/$(WASM)/release/olley_wasm.wasm
+	$(if $(WASM_OPT),$(WASM_OPT) $(WASM_OPT_FLAGS) build/pkg/single/olley_wasm_bg.wasm -o build/pkg/single/olley_wasm_bg.wasm)
 
 wasm-threads:
 	RUSTFLAGS='$(THREADS_RUSTFLAGS)' cargo +$(NIGHTLY) rustc -Z build-std=panic_abort,std \
 	  -p olley-wasm --lib --features threads --target $(WASM) --release --target-dir target/threads \
 	  -- $(foreach a,$(THREADS_LINK),-C link-arg=$(a))
 	wasm-bindgen --target web --out-dir build/pkg/threads target/threads/$(WASM)/release/olley_wasm.wasm
+	$(if $(WASM_OPT),$(WASM_OPT) $(WASM_OPT_FLAGS) build/pkg/threads/olley_wasm_bg.wasm -o build/pkg/threads/olley_wasm_bg.wasm)
 
 site:
 	cd web && npx tsc --noEmit && npx vite build --logLevel warn

@@ -6,6 +6,14 @@ import { engineText, open, screenshot } from './lib/browser.mjs';
 
 const BATCH = { points: 48, steps: 4000 };
 const bits = (values) => values.map((v) => Buffer.from(new Float64Array([v]).buffer).toString('hex'));
+// FNV-1a of the values' little-endian bits; the native value is asserted in
+// crate/core/src/parallel.rs (batch_is_bit_identical_to_the_native_golden).
+const NATIVE_FNV = 0x8d6e3fc1fbf4b433n;
+function fnv(values) {
+  let h = 0xcbf29ce484222325n;
+  for (const b of Buffer.from(new Float64Array(values).buffer)) h = ((h ^ BigInt(b)) * 0x100000001b3n) & 0xffffffffffffffffn;
+  return h;
+}
 
 async function parallelCheck(page) {
   return page.evaluate((req) => globalThis.olleyEngine.call('parallelCheck', req), BATCH);
@@ -31,6 +39,7 @@ describe('engine', () => {
   test('without headers and without service worker: single, and it computes', () => {
     assert.equal(single.values.length, BATCH.points);
     assert.ok(single.values.every((v) => Number.isFinite(v) && v > 0));
+    assert.equal(fnv(single.values), NATIVE_FNV, 'single in the browser equals the native build bit for bit');
   });
 
   test('with COOP/COEP: threads N (N = hardwareConcurrency) and the same numbers bit for bit', async () => {
@@ -61,6 +70,36 @@ describe('engine', () => {
       const threaded = await parallelCheck(s.page);
       assert.deepEqual(bits(threaded.values), bits(single.values));
       assert.deepEqual(s.offOrigin, []);
+    } finally {
+      await s.close();
+    }
+  });
+
+  test('offline after the first visit: the service worker serves the app shell and the threads engine', async () => {
+    const s = await open({ coi: true, sw: true });
+    try {
+      await s.page.goto(s.url);
+      await engineText(s.page);
+      await s.page.evaluate(() => navigator.serviceWorker.ready); // active = precache complete
+      await s.stopServer();
+      await s.page.reload();
+      const cores = await s.page.evaluate(() => navigator.hardwareConcurrency);
+      assert.equal(await engineText(s.page), `threads ${cores}`);
+      const threaded = await parallelCheck(s.page);
+      assert.equal(fnv(threaded.values), NATIVE_FNV);
+    } finally {
+      await s.close();
+    }
+  });
+
+  test('wasm that fails to load: a readable engine-error', async () => {
+    const s = await open({ coi: false, sw: false });
+    try {
+      await s.context.route('**/*.wasm', (route) => route.abort());
+      await s.page.goto(s.url);
+      const err = s.page.locator('[data-testid="engine-error"]');
+      await err.waitFor({ state: 'visible', timeout: 30_000 });
+      assert.match(await err.textContent(), /could not be loaded/);
     } finally {
       await s.close();
     }

@@ -44,6 +44,8 @@ export async function open({ coi = true, sw = true } = {}) {
     page,
     offOrigin,
     errors,
+    /** Stops the server but keeps the browser: the origin is now unreachable (offline). */
+    stopServer: () => server.close(),
     async close() {
       await context.close();
       await server.close();

@@ -81,6 +81,24 @@ mod tests {
         assert!(par.iter().all(|v| v.is_finite() && *v > 0.0));
     }
 
+    /// FNV-1a over the little-endian bits of every value.
+    fn fnv(values: &[f64]) -> u64 {
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        for b in values.iter().flat_map(|v| v.to_bits().to_le_bytes()) {
+            h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
+        }
+        h
+    }
+
+    /// Cross-platform golden: recorded from the native build; the same test compiled to wasm32
+    /// (`make test-wasm`) must reproduce it, and tests/engine.spec.mjs checks both browser flavours
+    /// against the same constant. A change in the batch itself must update all three.
+    #[test]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+    fn batch_is_bit_identical_to_the_native_golden() {
+        assert_eq!(fnv(&check_batch(48, 4000)), 0x8d6e_3fc1_fbf4_b433);
+    }
+
     #[test]
     #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn oscillator_matches_forced_steady_state_amplitude() {

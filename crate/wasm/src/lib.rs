@@ -23,3 +23,7 @@ pub fn thread_count() -> usize {
 pub fn default_vehicle() -> Result<JsValue, JsError> {
     serde_wasm_bindgen::to_value(&olley_core::vehicle::default::default_vehicle()).map_err(|e| JsError::new(&e.to_string()))
 }
+
+// App-facing functions (issue 8): charts and the study/explore translation.
+pub mod app;
+pub mod chart;

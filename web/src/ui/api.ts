@@ -1,0 +1,227 @@
+// The worker API the UI talks to. Everything computed is computed by olley-core in the worker
+// (olley-wasm is a thin translation); the UI only renders, interacts and stores.
+// Units follow olley-core: SI in every number below unless a field says otherwise.
+
+/** One entry of olley-core's metric catalog (crate/core/src/metrics/catalog.rs). */
+export interface MetricInfo {
+  id: string;
+  unit: string;
+  group: 'ride' | 'handling';
+  definition: string;
+}
+
+/** A field-level validation error exactly as olley-core reports it (`variables[17].lower`). */
+export interface FieldError {
+  path: string;
+  message: string;
+}
+
+/** The study file (issue 7). Typed loosely where the core schema owns the details. */
+export interface Study {
+  version: number;
+  vehicle: unknown;
+  variables: StudyVariable[];
+  objectives: StudyObjective[];
+  constraints: StudyConstraint[];
+  algorithm: StudyAlgorithm;
+  mode: 'linear' | 'time';
+  [k: string]: unknown;
+}
+export interface StudyVariable {
+  id: string;
+  reference: number;
+  unit: string;
+  lower: number;
+  upper: number;
+  enabled: boolean;
+  [k: string]: unknown;
+}
+export interface StudyObjective {
+  metric: string;
+  abs?: boolean;
+  [k: string]: unknown;
+}
+export interface StudyConstraint {
+  metric: string;
+  lo?: number | null;
+  hi?: number | null;
+  target: number;
+  [k: string]: unknown;
+}
+export interface StudyAlgorithm {
+  doe_size: number;
+  population: number;
+  generations: number;
+  k: number;
+  seed: number;
+  [k: string]: unknown;
+}
+
+/** Metrics of one design: catalog id → value (SI / catalog unit). */
+export type Metrics = Record<string, number>;
+
+export interface Evaluation {
+  valid: boolean;
+  reason?: string | null;
+  metrics: Metrics;
+}
+
+/** One design of a study result. */
+export interface Design {
+  id: number;
+  variables: number[];
+  metrics: Metrics;
+  objectives: number[];
+  penalty: number;
+}
+
+export interface GenerationStats {
+  generation: number;
+  hypervolume: number;
+  non_dominated: number;
+  best_penalty: number;
+  median_penalty: number;
+  evaluations_per_s: number;
+  [k: string]: unknown;
+}
+
+export interface Progress {
+  /** Completed generations (0 while the DOE runs). */
+  generation: number;
+  generations: number;
+  evaluations: number;
+  evaluationsPerS: number;
+  etaS: number | null;
+  stats: GenerationStats[];
+  /** The current non-dominated objective vectors, for the live front plot. */
+  front: number[][];
+}
+
+export interface StudyResults {
+  original: Design;
+  pareto: Design[];
+  stats: GenerationStats[];
+  /** Representative designs by name (best per objective, least penalty, knee). */
+  representatives: Record<string, number>;
+  /** Completed generations and whether the run was cancelled early. */
+  generation: number;
+  cancelled: boolean;
+  [k: string]: unknown;
+}
+
+/** A point series for a chart; the worker renders it with plotters. */
+export interface Series {
+  name: string;
+  x: number[];
+  y: number[];
+  kind?: 'line' | 'points';
+  /** Palette index (0 = original design, 1.. = selected designs). */
+  colour?: number;
+  dashed?: boolean;
+}
+
+export interface ChartSpec {
+  width: number;
+  height: number;
+  title?: string;
+  xLabel: string;
+  yLabel: string;
+  xLog?: boolean;
+  series: Series[];
+  /** Optional vertical / horizontal guide lines (e.g. a constraint band). */
+  bands?: { axis: 'x' | 'y'; from: number; to: number; label?: string }[];
+}
+
+/** How to map data coordinates to SVG pixels for one plotting area. */
+export interface PanelMap {
+  /** Plotting area in SVG pixels. */
+  left: number;
+  top: number;
+  width: number;
+  height: number;
+  xMin: number;
+  xMax: number;
+  yMin: number;
+  yMax: number;
+  xLog: boolean;
+}
+
+export interface RenderedChart {
+  svg: string;
+  panels: PanelMap[];
+}
+
+export interface MatrixSpec {
+  size: number;
+  labels: string[];
+  /** points[i] = objective vector of design i. */
+  points: number[][];
+  original: number[];
+  highlight: number[];
+  selected: number[];
+}
+
+export interface KinematicCurves {
+  /** Wheel travel (m), positive in bump. */
+  travel: number[];
+  front: { camber: number[]; toe: number[]; roll_centre_height: number[] };
+  rear: { camber: number[]; toe: number[]; roll_centre_height: number[] };
+}
+
+export interface FrfSet {
+  frequency_hz: number[];
+  yaw_rate: { gain: number[]; phase_deg: number[] };
+  lat_acc: { gain: number[]; phase_deg: number[] };
+  roll: { gain: number[]; phase_deg: number[] };
+}
+
+export interface ExploreResult {
+  evaluation: Evaluation;
+  frf: FrfSet | null;
+  /** Weighted seat acceleration PSD, (m/s²)²/Hz vs Hz. */
+  ride_spectrum: { frequency_hz: number[]; psd: number[] } | null;
+  kinematics: KinematicCurves | null;
+}
+
+export interface ManoeuvreHistory {
+  time: number[];
+  channels: Record<string, number[]>;
+}
+
+export interface Engine {
+  flavour: 'threads' | 'single';
+  threads: number;
+}
+
+/** The API the UI needs from the worker. Every method is asynchronous and never blocks the page. */
+export interface OlleyApi {
+  engine(): Promise<Engine>;
+  catalog(): Promise<MetricInfo[]>;
+  defaultStudy(): Promise<Study>;
+  /** Parses and validates study JSON text; returns every field error (empty = valid). */
+  validateStudy(study: unknown): Promise<FieldError[]>;
+  /** Linear-mode evaluation for Explore. */
+  explore(vehicle: unknown, options: ExploreOptions): Promise<ExploreResult>;
+  kinematics(vehicle: unknown): Promise<KinematicCurves>;
+  manoeuvre(vehicle: unknown, which: 'dlc' | 'constant_radius' | 'pulse_steer'): Promise<ManoeuvreHistory>;
+  /** A design of a result applied to the study's vehicle: a vehicle file usable in the CLI. */
+  designVehicle(study: Study, design: Design): Promise<unknown>;
+  /** Runs (or resumes from `checkpoint`) in the worker; resolves when finished or cancelled. */
+  runStudy(study: Study, checkpoint: string | null, hooks: RunHooks): Promise<StudyResults>;
+  /** Asks a running study to stop at the next generation boundary. */
+  cancel(): void;
+  chart(spec: ChartSpec): Promise<RenderedChart>;
+  matrix(spec: MatrixSpec): Promise<RenderedChart>;
+  parseTir(text: string): Promise<FieldError[]>;
+}
+
+export interface ExploreOptions {
+  speed_kmh: number;
+  road_class: string;
+}
+
+export interface RunHooks {
+  onProgress(p: Progress): void;
+  /** Called after each completed generation with an opaque checkpoint for IndexedDB. */
+  onCheckpoint(checkpoint: string, generation: number): void;
+}

@@ -16,46 +16,59 @@ export interface FieldError {
   message: string;
 }
 
-/** The study file (issue 7). Typed loosely where the core schema owns the details. */
+/** The study file (issue 7, crate/core/src/study/file.rs). Variable values are in the
+ *  catalog's display units (mm, N/mm, N*m/deg, deg …); metrics in the metric catalog's units. */
 export interface Study {
   version: number;
-  vehicle: unknown;
+  name?: string;
+  /** "default" (the embedded car) or a full vehicle file (SI). */
+  vehicle: 'default' | VehicleSpec;
+  mode: 'linear' | 'time';
+  speed_kmh?: number;
   variables: StudyVariable[];
   objectives: StudyObjective[];
   constraints: StudyConstraint[];
+  penalty?: { handling: number; ride: number };
   algorithm: StudyAlgorithm;
-  mode: 'linear' | 'time';
-  [k: string]: unknown;
 }
 export interface StudyVariable {
   id: string;
-  reference: number;
-  unit: string;
+  unit?: string;
+  reference?: number;
   lower: number;
   upper: number;
   enabled: boolean;
-  [k: string]: unknown;
 }
 export interface StudyObjective {
   metric: string;
-  abs?: boolean;
-  [k: string]: unknown;
+  absolute?: boolean;
 }
 export interface StudyConstraint {
   metric: string;
-  lo?: number | null;
-  hi?: number | null;
+  lower?: number;
+  upper?: number;
   target: number;
-  [k: string]: unknown;
 }
 export interface StudyAlgorithm {
+  optimizer?: 'rm_meda' | 'nsga2';
   doe_size: number;
   population: number;
   generations: number;
-  k: number;
+  clusters?: number;
+  constraint_handling?: 'penalty' | 'feasibility_first';
   seed: number;
-  [k: string]: unknown;
 }
+
+/** One design variable of the catalog (crate/core/src/study/variables.rs). */
+export interface VariableInfo {
+  id: string;
+  unit: string;
+  group: string;
+}
+
+/** The vehicle file (crate/core/src/vehicle/spec.rs), SI. Typed as a nested record. */
+export type VehicleSpec = { [k: string]: VehicleValue };
+export type VehicleValue = number | string | boolean | null | number[] | VehicleSpec;
 
 /** Metrics of one design: catalog id → value (SI / catalog unit). */
 export type Metrics = Record<string, number>;
@@ -98,6 +111,8 @@ export interface Progress {
 }
 
 export interface StudyResults {
+  /** Objective labels in the order of `Design.objectives`. */
+  objective_labels: string[];
   original: Design;
   pareto: Design[];
   stats: GenerationStats[];
@@ -106,7 +121,11 @@ export interface StudyResults {
   /** Completed generations and whether the run was cancelled early. */
   generation: number;
   cancelled: boolean;
-  [k: string]: unknown;
+  /** olley-core's deterministic results.json text (the export). */
+  json: string;
+  /** olley-core's pareto.csv and comparison.csv texts. */
+  pareto_csv: string;
+  comparison_csv: string;
 }
 
 /** A point series for a chart; the worker renders it with plotters. */

@@ -1,0 +1,96 @@
+// The app shell: header (engine indicator, sharing), the four tabs, and start-up: the study comes
+// from the link fragment if there is a valid one, else the embedded default study.
+
+import type { Study } from './api';
+import { h, notice } from './dom';
+import type { Caller, Catalogs } from './protocol-app';
+import { AppState } from './state';
+import { SharePanel, studyFromHash } from './sharing';
+import { SetupView } from './setup';
+import { RunView } from './run';
+import { ResultsView } from './results';
+import { ExploreView } from './explore';
+
+export interface View {
+  readonly el: HTMLElement;
+  /** Called when the tab becomes visible (lazy rendering of plots). */
+  shown(): void;
+}
+
+const TABS = ['setup', 'run', 'results', 'explore'] as const;
+type TabId = (typeof TABS)[number];
+const TITLES: Record<TabId, string> = { setup: 'Setup', run: 'Run', results: 'Results', explore: 'Explore' };
+
+export async function startApp(root: HTMLElement, engine: Caller): Promise<void> {
+  const status = h('div', { class: 'status-area', 'aria-live': 'polite' });
+  root.append(status);
+  let catalogs: Catalogs;
+  try {
+    catalogs = await engine.call('catalogs', {});
+  } catch (e) {
+    status.append(notice('error', `The solver could not start: ${e instanceof Error ? e.message : String(e)}`));
+    return;
+  }
+  const state = new AppState(engine, catalogs);
+  const fromLink = await studyFromHash(location.hash);
+  if (fromLink.kind === 'error') {
+    status.append(notice('warn', `${fromLink.message} The default study is loaded instead.`));
+  }
+  if (fromLink.kind === 'study') {
+    state.study = fromLink.study as unknown as Study;
+    if (fromLink.selected) state.selected = fromLink.selected;
+  }
+  await state.validate();
+  if (fromLink.kind === 'study' && state.errors.length > 0) {
+    const first = state.errors[0]!;
+    status.append(notice('warn', `The study in this link is not valid (${first.path || 'study'}: ${first.message}). The default study is loaded instead.`));
+    state.study = structuredClone(catalogs.defaultStudy);
+    state.selected = [];
+    await state.validate();
+  } else if (fromLink.kind === 'study') {
+    status.append(notice('info', 'Study restored from the link. Run it to reproduce its results.'));
+  }
+
+  const views: Record<TabId, View> = {
+    setup: new SetupView(state),
+    run: new RunView(state, () => select('results')),
+    results: new ResultsView(state),
+    explore: new ExploreView(state),
+  };
+  const tabButtons = new Map<TabId, HTMLButtonElement>();
+  const tablist = h('nav', { class: 'tabs', role: 'tablist', 'aria-label': 'Olley views' });
+  const panels = h('main', { class: 'panels' });
+  for (const id of TABS) {
+    const b = h('button', {
+      type: 'button', role: 'tab', id: `tab-${id}`, 'aria-controls': `panel-${id}`, testid: `${id}-tab`,
+      onclick: () => select(id),
+    }, TITLES[id]);
+    b.addEventListener('keydown', (ev) => {
+      const k = (ev as KeyboardEvent).key;
+      const i = TABS.indexOf(id);
+      const next = k === 'ArrowRight' ? TABS[(i + 1) % TABS.length] : k === 'ArrowLeft' ? TABS[(i + TABS.length - 1) % TABS.length] : null;
+      if (next) {
+        ev.preventDefault();
+        select(next);
+        tabButtons.get(next)?.focus();
+      }
+    });
+    tabButtons.set(id, b);
+    tablist.append(b);
+    const panel = h('section', { role: 'tabpanel', id: `panel-${id}`, 'aria-labelledby': `tab-${id}`, class: 'panel', hidden: true }, views[id].el);
+    panels.append(panel);
+  }
+  function select(id: TabId): void {
+    for (const t of TABS) {
+      const on = t === id;
+      tabButtons.get(t)!.setAttribute('aria-selected', String(on));
+      tabButtons.get(t)!.tabIndex = on ? 0 : -1;
+      (document.getElementById(`panel-${t}`) as HTMLElement).hidden = !on;
+    }
+    views[id].shown();
+  }
+  const share = new SharePanel(state);
+  root.querySelector('.app-header .share-slot')?.append(share.el);
+  root.append(tablist, panels);
+  select(fromLink.kind === 'study' && state.selected.length ? 'results' : 'setup');
+}

@@ -1,0 +1,251 @@
+// Explore (classroom mode): sliders over the main parameters; every change re-evaluates the car
+// in linear mode in the worker and redraws metrics, FRF, ride spectrum and kinematics.
+// Large type for projectors; every control is a native input, so it works from the keyboard.
+
+import type { ExploreResult, MetricInfo, VehicleSpec } from './api';
+import type { View } from './app';
+import { fmt, h } from './dom';
+import { Plot } from './plot';
+import type { AppState } from './state';
+import { getPath, setPath, studyVehicle } from './vehicle';
+import { comfortLabel, metricDisplay } from './metrics';
+
+interface Slider {
+  label: string;
+  /** Vehicle path; value shown as si * scale. */
+  path: string;
+  unit: string;
+  scale: number;
+  min: number;
+  max: number;
+  step: number;
+  /** Further paths that get the same relative change (damper profile). */
+  also?: string[];
+}
+
+const SLIDERS: Slider[] = [
+  { label: 'Front spring rate', path: 'front.spring.rate', unit: 'N/mm', scale: 1e-3, min: 10, max: 60, step: 0.5 },
+  { label: 'Rear spring rate', path: 'rear.spring.rate', unit: 'N/mm', scale: 1e-3, min: 10, max: 70, step: 0.5 },
+  { label: 'Front damping (rebound C3)', path: 'front.damper.c3', unit: 'N·s/m', scale: 1, min: 1000, max: 9000, step: 100, also: ['front.damper.c1', 'front.damper.c2', 'front.damper.c4'] },
+  { label: 'Rear damping (rebound C3)', path: 'rear.damper.c3', unit: 'N·s/m', scale: 1, min: 1000, max: 9000, step: 100, also: ['rear.damper.c1', 'rear.damper.c2', 'rear.damper.c4'] },
+  { label: 'Front anti-roll bar', path: 'front.anti_roll_bar.torsional_stiffness', unit: 'N·m/deg', scale: Math.PI / 180, min: 0, max: 40, step: 0.5 },
+  { label: 'Rear anti-roll bar', path: 'rear.anti_roll_bar.torsional_stiffness', unit: 'N·m/deg', scale: Math.PI / 180, min: 0, max: 30, step: 0.5 },
+  { label: 'Front lower ball joint z', path: 'front.hardpoints.lca_outer.2', unit: 'mm', scale: 1e3, min: 100, max: 180, step: 1 },
+  { label: 'Front outer tie-rod z', path: 'front.hardpoints.tierod_outer.2', unit: 'mm', scale: 1e3, min: 150, max: 230, step: 1 },
+  { label: 'Rear arm pivot z', path: 'rear.hardpoints.arm_pivot_outer.2', unit: 'mm', scale: 1e3, min: 290, max: 390, step: 1 },
+];
+
+const SHOWN_METRICS = [
+  'weighted_rms_acc', 'comfort_band', 'rms_spring_travel_front', 'rms_spring_travel_rear',
+  'bounce_frequency_hz', 'pitch_frequency_hz', 'dynamic_index', 'front_rear_ride_rate_ratio',
+  'rms_roll_gain', 'yaw_phase_0p2hz_deg', 'yaw_phase_0p6hz_deg', 'lat_acc_phase_1hz_deg',
+  'yaw_gain_ratio', 'yaw_natural_frequency_hz', 'yaw_damping_ratio', 'static_yaw_gain',
+  'understeer_gradient_deg_per_g', 'roll_gradient_deg_per_g',
+];
+
+/** Relative scalings of the reference car for the presets (the paper's original is 1). */
+const PRESETS: Record<string, Record<string, number>> = {
+  comfort: { 'front.spring.rate': 0.8, 'rear.spring.rate': 0.8, 'front.damper.c3': 0.8, 'rear.damper.c3': 0.8, 'front.anti_roll_bar.torsional_stiffness': 0.8, 'rear.anti_roll_bar.torsional_stiffness': 0.8 },
+  sport: { 'front.spring.rate': 1.4, 'rear.spring.rate': 1.4, 'front.damper.c3': 1.3, 'rear.damper.c3': 1.3, 'front.anti_roll_bar.torsional_stiffness': 1.8, 'rear.anti_roll_bar.torsional_stiffness': 1.8 },
+};
+
+const ROAD_CLASSES = ['A', 'B', 'C', 'D', 'E'];
+
+export class ExploreView implements View {
+  readonly el: HTMLElement;
+  private vehicle: VehicleSpec;
+  private reference: VehicleSpec;
+  private speed = 80;
+  private road = 'C';
+  private readonly inputs = new Map<string, HTMLInputElement>();
+  private readonly values = new Map<string, HTMLElement>();
+  private readonly metricCells = new Map<string, HTMLElement>();
+  private readonly criteria = h('ul', { class: 'criteria' });
+  private readonly comfort = h('div', { class: 'comfort-band', testid: 'explore-comfort' });
+  private readonly presetBox = h('div', { class: 'presets', role: 'group', 'aria-label': 'Presets' });
+  private readonly frfPlot = new Plot({ title: 'Yaw-rate FRF gain', file: 'explore-frf' });
+  private readonly ridePlot = new Plot({ title: 'Seat acceleration spectrum (weighted)', file: 'explore-ride' });
+  private readonly kinPlot = new Plot({ title: 'Front camber vs wheel travel', file: 'explore-kinematics' });
+  private readonly message = h('p', { class: 'explore-msg', role: 'status' });
+  private inflight = false;
+  private queued = false;
+  private started = false;
+  private seq = 0;
+
+  constructor(private readonly state: AppState) {
+    this.reference = studyVehicle(state.study.vehicle, state.catalogs.defaultVehicle);
+    this.vehicle = structuredClone(this.reference);
+    const sliders = h('div', { class: 'sliders' });
+    for (const s of SLIDERS) sliders.append(this.slider(s));
+    const speed = h('input', { type: 'range', min: 20, max: 140, step: 5, value: this.speed, id: 'x-speed', testid: 'slider-speed' });
+    const speedOut = h('output', { for: 'x-speed' }, `${this.speed} km/h`);
+    speed.addEventListener('input', () => {
+      this.speed = Number(speed.value);
+      speedOut.textContent = `${this.speed} km/h`;
+      this.update();
+    });
+    const road = h('select', { id: 'x-road', testid: 'road-class' }, ...ROAD_CLASSES.map((c) => h('option', { value: c, selected: c === this.road }, `ISO 8608 class ${c}`)));
+    road.addEventListener('change', () => {
+      this.road = road.value;
+      this.update();
+    });
+    sliders.append(
+      h('div', { class: 'slider' }, h('label', { for: 'x-speed' }, 'Speed'), speed, speedOut),
+      h('div', { class: 'slider' }, h('label', { for: 'x-road' }, 'Road'), road));
+    const table = h('table', { class: 'metrics-table' }, h('thead', {}, h('tr', {}, h('th', {}, 'Metric'), h('th', {}, 'Value'), h('th', {}, 'Unit'))));
+    const body = h('tbody');
+    for (const id of SHOWN_METRICS) {
+      const info = state.catalogs.metrics.find((m) => m.id === id);
+      if (!info) continue;
+      const cell = h('td', { class: 'num', testid: `metric-${id}` }, '…');
+      this.metricCells.set(id, cell);
+      body.append(h('tr', { title: info.definition }, h('td', {}, h('abbr', { title: info.definition }, id)), cell, h('td', {}, metricDisplay(info).unit)));
+    }
+    table.append(body);
+    this.el = h('div', { class: 'explore' },
+      h('div', { class: 'explore-controls' }, h('h2', {}, 'Explore the ride–handling trade-off'), this.presetBox, sliders, this.message),
+      h('div', { class: 'explore-out' },
+        h('div', { class: 'explore-summary' }, this.comfort, this.criteria),
+        table,
+        h('div', { class: 'plot-grid' }, this.frfPlot.el, this.ridePlot.el, this.kinPlot.el)));
+    this.renderPresets();
+    state.on('results', () => this.renderPresets());
+  }
+
+  private slider(s: Slider): HTMLElement {
+    const id = `x-${s.path.replace(/\./g, '-')}`;
+    const v = getPath(this.vehicle, s.path) * s.scale;
+    const input = h('input', { type: 'range', id, min: s.min, max: s.max, step: s.step, value: v, testid: `slider-${s.path}` });
+    const out = h('output', { for: id }, `${fmt(v, 4)} ${s.unit}`);
+    input.addEventListener('input', () => this.setSlider(s, Number(input.value)));
+    this.inputs.set(s.path, input);
+    this.values.set(s.path, out);
+    return h('div', { class: 'slider' }, h('label', { for: id }, s.label), input, out);
+  }
+
+  private setSlider(s: Slider, shown: number): void {
+    const old = getPath(this.vehicle, s.path);
+    const si = shown / s.scale;
+    setPath(this.vehicle, s.path, si);
+    if (s.also && old !== 0) for (const p of s.also) setPath(this.vehicle, p, getPath(this.vehicle, p) * (si / old));
+    this.values.get(s.path)!.textContent = `${fmt(shown, 4)} ${s.unit}`;
+    this.update();
+  }
+
+  private syncSliders(): void {
+    for (const s of SLIDERS) {
+      const v = getPath(this.vehicle, s.path) * s.scale;
+      this.inputs.get(s.path)!.value = String(v);
+      this.values.get(s.path)!.textContent = `${fmt(v, 4)} ${s.unit}`;
+    }
+  }
+
+  private renderPresets(): void {
+    const apply = (make: () => VehicleSpec) => () => {
+      this.vehicle = make();
+      this.syncSliders();
+      this.update();
+    };
+    const buttons = [
+      h('button', { type: 'button', onclick: apply(() => structuredClone(this.reference)) }, 'Original'),
+      ...Object.entries(PRESETS).map(([name, scale]) => h('button', { type: 'button', onclick: apply(() => {
+        const v = structuredClone(this.reference);
+        for (const [p, f] of Object.entries(scale)) {
+          setPath(v, p, getPath(v, p) * f);
+          const also = SLIDERS.find((s) => s.path === p)?.also ?? [];
+          for (const q of also) setPath(v, q, getPath(v, q) * f);
+        }
+        return v;
+      }) }, name[0]!.toUpperCase() + name.slice(1))),
+    ];
+    const r = this.state.results;
+    if (r) {
+      for (const [name, id] of Object.entries(r.representatives).slice(0, 4)) {
+        buttons.push(h('button', { type: 'button', onclick: () => void this.applyDesign(id) }, `Optimised: ${name.replace(/_/g, ' ')}`));
+      }
+    }
+    this.presetBox.replaceChildren(h('span', { class: 'label' }, 'Presets'), ...buttons);
+  }
+
+  private async applyDesign(id: number): Promise<void> {
+    const v = await this.state.engine.call('designVehicle', { text: this.state.studyText(), design: id });
+    this.vehicle = v;
+    this.syncSliders();
+    this.update();
+  }
+
+  shown(): void {
+    if (!this.started) {
+      this.started = true;
+      this.update();
+    }
+  }
+
+  /** Coalesces changes: at most one evaluation in flight, the latest state always evaluated. */
+  private update(): void {
+    if (this.inflight) {
+      this.queued = true;
+      return;
+    }
+    this.inflight = true;
+    void this.evaluate().finally(() => {
+      this.inflight = false;
+      if (this.queued) {
+        this.queued = false;
+        this.update();
+      }
+    });
+  }
+
+  private async evaluate(): Promise<void> {
+    const seq = ++this.seq;
+    let r: ExploreResult;
+    try {
+      r = await this.state.engine.call('explore', { vehicle: JSON.stringify(this.vehicle), speed_kmh: this.speed, road_class: this.road });
+    } catch (e) {
+      this.message.textContent = e instanceof Error ? e.message : String(e);
+      return;
+    }
+    this.message.textContent = r.evaluation.valid ? '' : `Invalid design: ${r.evaluation.reason ?? 'unknown reason'}`;
+    this.showMetrics(r);
+    if (seq === this.seq) void this.drawPlots(r);
+  }
+
+  private showMetrics(r: ExploreResult): void {
+    const m = r.evaluation.metrics;
+    for (const [id, cell] of this.metricCells) {
+      const info = this.state.catalogs.metrics.find((x) => x.id === id) as MetricInfo;
+      cell.textContent = id === 'comfort_band' ? comfortLabel(m[id]) : fmt(m[id] === undefined ? NaN : m[id]! * metricDisplay(info).scale, 4);
+    }
+    this.comfort.textContent = `ISO 2631 comfort: ${comfortLabel(m['comfort_band'])} (${fmt(m['weighted_rms_acc'], 3)} m/s²)`;
+    this.comfort.dataset['band'] = String(m['comfort_band'] ?? '');
+    const items: [string, boolean | null][] = [];
+    for (const c of this.state.study.constraints) {
+      const v = m[c.metric];
+      const ok = v === undefined || !Number.isFinite(v) ? null : (c.lower === undefined || v >= c.lower) && (c.upper === undefined || v <= c.upper);
+      const band = `${c.lower ?? '−∞'} … ${c.upper ?? '∞'}`;
+      items.push([`${c.metric} = ${fmt(v, 3)} in [${band}]`, ok]);
+    }
+    const ratio = m['front_rear_ride_rate_ratio'];
+    items.push([`Olley: front ride rate softer than rear (ratio ${fmt(ratio, 3)} < 1)`, ratio === undefined ? null : ratio < 1]);
+    this.criteria.replaceChildren(...items.map(([t, ok]) => h('li', { class: ok === null ? 'na' : ok ? 'pass' : 'fail' }, h('span', { class: 'badge' }, ok === null ? 'n/a' : ok ? 'pass' : 'fail'), ' ', t)));
+  }
+
+  private async drawPlots(r: ExploreResult): Promise<void> {
+    const call = this.state.engine;
+    const jobs: Promise<void>[] = [];
+    if (r.frf) {
+      const f = r.frf;
+      jobs.push(call.call('chart', { width: 520, height: 300, xLabel: 'frequency (Hz)', yLabel: 'yaw rate / steer (1/s)', xLog: true, series: [{ name: 'yaw rate', x: f.frequency_hz, y: f.yaw_rate.gain, colour: 1 }] }).then((c) => this.frfPlot.render(c)));
+    }
+    if (r.ride_spectrum) {
+      const s = r.ride_spectrum;
+      jobs.push(call.call('chart', { width: 520, height: 300, xLabel: 'frequency (Hz)', yLabel: 'PSD ((m/s²)²/Hz)', xLog: true, series: [{ name: 'seat', x: s.frequency_hz, y: s.psd, colour: 2 }] }).then((c) => this.ridePlot.render(c)));
+    }
+    if (r.kinematics) {
+      const k = r.kinematics;
+      jobs.push(call.call('chart', { width: 520, height: 300, xLabel: 'wheel travel (mm)', yLabel: 'camber (deg)', series: [{ name: 'front camber', x: k.travel.map((t) => t * 1e3), y: k.front.camber.map((c) => (c * 180) / Math.PI), colour: 3 }] }).then((c) => this.kinPlot.render(c)));
+    }
+    await Promise.allSettled(jobs);
+  }
+}

@@ -1,0 +1,54 @@
+// The app's methods on the worker bridge (web/src/worker/protocol.ts spreads these into its Api).
+// Study and vehicle travel as JSON text so olley-core's own parser reports field paths.
+
+import type {
+  ChartSpec, ExploreResult, FieldError, KinematicCurves, ManoeuvreHistory, MatrixSpec, MetricInfo,
+  RenderedChart, Study, StudyResults, VariableInfo, VehicleSpec, GenerationStats,
+} from './api';
+
+export interface RunProgress {
+  generation: number;
+  generations: number;
+  evaluations: number;
+  evaluations_per_s: number;
+  stats: GenerationStats | null;
+  /** Objective vectors of the current non-dominated set. */
+  front: number[][];
+  /** Opaque text to store; resuming from it continues after `generation`. */
+  checkpoint: string;
+}
+
+export interface Catalogs {
+  metrics: MetricInfo[];
+  variables: VariableInfo[];
+  defaultStudy: Study;
+  defaultVehicle: VehicleSpec;
+}
+
+export type ManoeuvreKind = 'dlc' | 'constant_radius' | 'pulse_steer';
+
+export interface AppApi {
+  catalogs: { req: Record<string, never>; res: Catalogs; progress: never };
+  validateStudy: { req: { text: string }; res: FieldError[]; progress: never };
+  explore: { req: { vehicle: string; speed_kmh: number; road_class: string }; res: ExploreResult; progress: never };
+  kinematics: { req: { vehicle: string }; res: KinematicCurves; progress: never };
+  manoeuvre: { req: { vehicle: string; kind: ManoeuvreKind }; res: ManoeuvreHistory; progress: never };
+  chart: { req: ChartSpec; res: RenderedChart; progress: never };
+  matrix: { req: MatrixSpec; res: RenderedChart; progress: never };
+  runStudy: { req: { text: string; checkpoint: string | null }; res: StudyResults; progress: RunProgress };
+  designVehicle: { req: { text: string; design: number }; res: VehicleSpec; progress: never };
+  /** The piecewise damper force (olley-core eq. 4) sampled over [-v_max, v_max]. */
+  damperCurve: { req: { damper: string; v_max: number; n: number }; res: { v: number[]; force: number[] }; progress: never };
+  checkTir: { req: { text: string }; res: FieldError[]; progress: never };
+}
+
+export type AppMethod = keyof AppApi;
+
+/** What the UI needs from the bridge (web/src/worker/client.ts's Engine satisfies it). */
+export interface Caller {
+  call<M extends AppMethod>(
+    method: M,
+    payload: AppApi[M]['req'],
+    opts?: { onProgress?: (e: AppApi[M]['progress']) => void; signal?: AbortSignal },
+  ): Promise<AppApi[M]['res']>;
+}

@@ -1,0 +1,215 @@
+// The Results tab: Pareto scatter matrix (paper Fig. 5) with hover, click-to-select and brushing,
+// parallel coordinates, the Table-3 comparison, handling responses of the selected designs
+// against the original, generation statistics, and the exports.
+
+import type { Design, StudyResults } from './api';
+import type { View } from './app';
+import { download, fmt, h } from './dom';
+import { Plot, toPixel, type Mark, type PlotPointer } from './plot';
+import type { AppState } from './state';
+import { HandlingSection } from './results-handling';
+import { comparisonTable } from './results-table';
+
+export class ResultsView implements View {
+  readonly el: HTMLElement;
+  private readonly count = h('span', { testid: 'pareto-count' }, '0');
+  private readonly summary = h('p', { class: 'results-summary' });
+  private readonly matrix: Plot;
+  private readonly parallel = new Plot({ title: 'Parallel coordinates: objectives and penalty (normalised 0–1 over the Pareto set)', file: 'parallel-coordinates' });
+  private readonly hvPlot = new Plot({ title: 'Hypervolume per generation', file: 'stats-hypervolume' });
+  private readonly penPlot = new Plot({ title: 'Best and median penalty per generation', file: 'stats-penalty' });
+  private readonly table = h('div', { class: 'comparison' });
+  private readonly handling: HandlingSection;
+  private readonly selInfo = h('p', { class: 'selection-info', testid: 'selection' });
+  private highlight: number[] = [];
+  private dirty = true;
+  private visible = false;
+
+  constructor(private readonly state: AppState) {
+    this.matrix = new Plot({
+      title: 'Pareto set: objectives against each other (× = original design)', file: 'pareto-matrix', testid: 'pareto-plot',
+      caption: 'Hover a point for its values, click to select it (up to five), drag a rectangle in one panel to highlight those designs in every panel.',
+      onPointer: (p) => this.pointer(p),
+      onBrush: (panel, x, y) => this.brush(panel, x, y),
+      onBrushClear: () => {
+        this.highlight = [];
+        this.marks();
+      },
+    });
+    this.handling = new HandlingSection(state);
+    const exports = h('div', { class: 'toolbar' },
+      h('button', { type: 'button', class: 'small', testid: 'export-json', onclick: () => this.state.results && download('results.json', this.state.results.json, 'application/json') }, 'Results JSON'),
+      h('button', { type: 'button', class: 'small', testid: 'export-csv', onclick: () => this.state.results && download('pareto.csv', this.state.results.pareto_csv, 'text/csv') }, 'Pareto CSV'),
+      h('button', { type: 'button', class: 'small', onclick: () => this.state.results && download('comparison.csv', this.state.results.comparison_csv, 'text/csv') }, 'Comparison CSV'),
+      h('button', { type: 'button', class: 'small', testid: 'export-vehicle', onclick: () => void this.exportVehicle() }, 'Selected design as vehicle file'));
+    this.el = h('div', { class: 'results' },
+      h('div', { class: 'results-head' }, h('h2', {}, h('span', {}, 'Pareto designs: '), this.count), this.summary, exports),
+      this.selInfo,
+      h('div', { class: 'plot-grid wide' }, this.matrix.el),
+      h('div', { class: 'plot-grid wide' }, this.parallel.el),
+      h('h3', {}, 'Comparison with the original (Table 3 layout)'), this.table,
+      this.handling.el,
+      h('h3', {}, 'Generation statistics'),
+      h('div', { class: 'plot-grid' }, this.hvPlot.el, this.penPlot.el));
+    state.on('results', () => {
+      this.dirty = true;
+      this.highlight = [];
+      if (this.visible) void this.render();
+    });
+    state.on('selection', () => this.selectionChanged());
+    this.empty();
+  }
+
+  private empty(): void {
+    this.count.textContent = '0';
+    this.summary.textContent = 'No results yet: run a study in the Run tab.';
+  }
+
+  shown(): void {
+    this.visible = true;
+    if (this.dirty) void this.render();
+  }
+
+  private get designs(): Design[] {
+    return this.state.results?.pareto ?? [];
+  }
+
+  private async render(): Promise<void> {
+    const r = this.state.results;
+    this.dirty = false;
+    if (!r) return this.empty();
+    this.count.textContent = String(r.pareto.length);
+    this.summary.textContent = `${r.generation} generation(s)${r.cancelled ? ' (cancelled early)' : ''}; ${r.pareto.length} non-dominated designs with least penalty.`;
+    if (this.state.selected.length === 0) {
+      const reps = Array.from(new Set(Object.values(r.representatives))).slice(0, 5);
+      this.state.selected = reps;
+    }
+    await Promise.allSettled([this.drawMatrix(r), this.drawStats(r)]);
+    this.selectionChanged();
+  }
+
+  private async drawMatrix(r: StudyResults): Promise<void> {
+    const c = await this.state.engine.call('matrix', {
+      size: Math.max(480, 110 * r.objective_labels.length), labels: r.objective_labels.map(short),
+      points: r.pareto.map((d) => d.objectives), original: r.original.objectives, highlight: [], selected: [],
+    });
+    this.matrix.render(c);
+    this.marks();
+  }
+
+  private async drawStats(r: StudyResults): Promise<void> {
+    const g = r.stats.map((s) => s.generation);
+    const e = this.state.engine;
+    await Promise.allSettled([
+      e.call('chart', { width: 520, height: 300, xLabel: 'generation', yLabel: 'hypervolume', series: [{ name: 'hv', x: g, y: r.stats.map((s) => s.hypervolume), colour: 1 }] }).then((c) => this.hvPlot.render(c)),
+      e.call('chart', { width: 520, height: 300, xLabel: 'generation', yLabel: 'penalty V', series: [
+        { name: 'best', x: g, y: r.stats.map((s) => s.best_penalty), colour: 3 },
+        { name: 'median', x: g, y: r.stats.map((s) => s.median_penalty), colour: 2, dashed: true }] }).then((c) => this.penPlot.render(c)),
+    ]);
+  }
+
+  private async drawParallel(r: StudyResults): Promise<void> {
+    const axes = r.objective_labels.length + 1;
+    const value = (d: Design, k: number) => (k < axes - 1 ? d.objectives[k]! : d.penalty);
+    const all = [...r.pareto, r.original];
+    const lo = Array.from({ length: axes }, (_, k) => Math.min(...all.map((d) => value(d, k))));
+    const hi = Array.from({ length: axes }, (_, k) => Math.max(...all.map((d) => value(d, k))));
+    const norm = (d: Design) => Array.from({ length: axes }, (_, k) => (hi[k]! > lo[k]! ? (value(d, k) - lo[k]!) / (hi[k]! - lo[k]!) : 0.5));
+    const x = Array.from({ length: axes }, (_, k) => k);
+    const sel = this.state.selected;
+    const series = r.pareto.filter((d) => !sel.includes(d.id)).map((d) => ({ name: `#${d.id}`, x, y: norm(d), colour: this.highlight.includes(d.id) ? 5 : 6 }));
+    sel.forEach((id, i) => {
+      const d = r.pareto.find((p) => p.id === id);
+      if (d) series.push({ name: `#${id}`, x, y: norm(d), colour: 1 + (i % 5) });
+    });
+    series.push({ name: 'original', x, y: norm(r.original), colour: 0, dashed: true } as (typeof series)[number]);
+    const c = await this.state.engine.call('chart', { width: 1000, height: 320, xLabel: [...r.objective_labels.map(short), 'penalty'].map((l, k) => `${k}:${l}`).join('  '), yLabel: 'normalised value', series });
+    this.parallel.render(c);
+  }
+
+  private selectionChanged(): void {
+    const r = this.state.results;
+    if (!r) return;
+    this.marks();
+    const sel = this.state.selected.map((id) => r.pareto.find((d) => d.id === id)).filter((d): d is Design => !!d);
+    this.selInfo.textContent = sel.length ? `Selected: ${sel.map((d) => `#${d.id}`).join(', ')} (click points in the matrix to change)` : 'Nothing selected.';
+    this.table.replaceChildren(comparisonTable(this.state, sel, r.original));
+    void this.drawParallel(r);
+    if (this.visible) this.handling.show(sel, r);
+  }
+
+  private marks(): void {
+    const r = this.state.results;
+    if (!r) return;
+    const n = r.objective_labels.length;
+    const marks: Mark[] = [];
+    const push = (d: Design, cls: string, rad: number) => {
+      for (let i = 0; i < n; i++) for (let j = 0; j < n; j++) if (i !== j) marks.push({ panel: i * n + j, x: d.objectives[j]!, y: d.objectives[i]!, cls, r: rad });
+    };
+    for (const id of this.highlight) {
+      const d = this.designs.find((x) => x.id === id);
+      if (d) push(d, 'hl', 3.5);
+    }
+    for (const id of this.state.selected) {
+      const d = this.designs.find((x) => x.id === id);
+      if (d) push(d, 'sel', 5);
+    }
+    this.matrix.setMarks(marks);
+  }
+
+  /** The design nearest the pointer in the panel under it, within 8 px. */
+  private nearest(p: PlotPointer): Design | null {
+    const r = this.state.results;
+    if (!r || p.panel < 0) return null;
+    const n = r.objective_labels.length;
+    const i = Math.floor(p.panel / n);
+    const j = p.panel % n;
+    if (i === j) return null;
+    const m = this.matrix.panelMaps[p.panel]!;
+    let best: Design | null = null;
+    let bestD = 64;
+    for (const d of r.pareto) {
+      const [px, py] = toPixel(m, d.objectives[j]!, d.objectives[i]!);
+      const dd = (px - p.px) ** 2 + (py - p.py) ** 2;
+      if (dd < bestD) {
+        bestD = dd;
+        best = d;
+      }
+    }
+    return best;
+  }
+
+  private pointer(p: PlotPointer): void {
+    const r = this.state.results;
+    if (!r) return;
+    const d = this.nearest(p);
+    if (p.kind === 'leave' || !d) return this.matrix.hideTip();
+    if (p.kind === 'click') return this.state.toggle(d.id);
+    const lines = r.objective_labels.map((l, k) => `${short(l)} ${fmt(d.objectives[k], 4)} (orig. ${fmt(r.original.objectives[k], 4)})`);
+    this.matrix.showTip(`design #${d.id} · penalty ${fmt(d.penalty, 3)}\n${lines.join('\n')}`, p.px, p.py);
+  }
+
+  private brush(panel: number, x: [number, number], y: [number, number]): void {
+    const r = this.state.results;
+    if (!r) return;
+    const n = r.objective_labels.length;
+    const i = Math.floor(panel / n);
+    const j = panel % n;
+    this.highlight = r.pareto.filter((d) => d.objectives[j]! >= x[0] && d.objectives[j]! <= x[1] && d.objectives[i]! >= y[0] && d.objectives[i]! <= y[1]).map((d) => d.id);
+    this.marks();
+    this.selInfo.textContent = `${this.highlight.length} design(s) in the brushed range of ${short(r.objective_labels[j]!)} × ${short(r.objective_labels[i]!)}.`;
+    void this.drawParallel(r);
+  }
+
+  private async exportVehicle(): Promise<void> {
+    const id = this.state.selected[0];
+    if (id === undefined) return;
+    const v = await this.state.engine.call('designVehicle', { text: this.state.studyText(), design: id });
+    download(`design-${id}.vehicle.json`, JSON.stringify(v, null, 2) + '\n', 'application/json');
+  }
+}
+
+/** Short objective label for crowded axes. */
+export function short(id: string): string {
+  return id.replace(/^\|(.*)\|$/, '|$1|').replace('weighted_rms_acc', 'rms acc').replace('rms_spring_travel_', 'spring ').replace('_deg', '').replace(/_/g, ' ');
+}

@@ -1,0 +1,158 @@
+// The Run tab: starts the study in the worker, shows progress (generation, ETA, evaluations/s),
+// live front and statistics plots, cancels at the next generation boundary, checkpoints every
+// completed generation in IndexedDB and offers to resume an interrupted run after a reload.
+
+import type { GenerationStats, Study, StudyResults } from './api';
+import type { View } from './app';
+import { fmt, h, notice } from './dom';
+import { Plot } from './plot';
+import type { RunProgress } from './protocol-app';
+import type { AppState } from './state';
+import { clearRun, loadRun, saveRun, storeAvailable, type RunRecord } from './store';
+
+function eta(s: number | null): string {
+  if (s === null || !Number.isFinite(s)) return '—';
+  if (s < 60) return `${Math.ceil(s)} s`;
+  return `${Math.floor(s / 60)} min ${Math.ceil(s % 60)} s`;
+}
+
+export class RunView implements View {
+  readonly el: HTMLElement;
+  private readonly runBtn = h('button', { type: 'button', class: 'primary', testid: 'run' }, 'Run study');
+  private readonly cancelBtn = h('button', { type: 'button', testid: 'cancel', disabled: true }, 'Cancel');
+  private readonly bar = h('progress', { max: 1, value: 0, 'aria-label': 'Study progress' });
+  private readonly text = h('div', { class: 'progress-text', testid: 'progress', 'aria-live': 'polite' }, 'Not started.');
+  private readonly resumeBox = h('div', { class: 'resume', hidden: true });
+  private readonly doneBox = h('div', { class: 'done-box' });
+  private readonly why = h('p', { class: 'run-why' });
+  private readonly frontPlot = new Plot({ title: 'Current front (first two objectives)', file: 'live-front' });
+  private readonly statsPlot = new Plot({ title: 'Hypervolume per generation', file: 'live-hypervolume' });
+  private abort: AbortController | null = null;
+  private stats: GenerationStats[] = [];
+  private drawing = false;
+
+  constructor(private readonly state: AppState, private readonly showResults: () => void) {
+    this.runBtn.addEventListener('click', () => void this.start(null));
+    this.cancelBtn.addEventListener('click', () => this.cancel());
+    this.el = h('div', { class: 'run' },
+      this.resumeBox,
+      h('div', { class: 'run-controls' }, this.runBtn, this.cancelBtn, this.why),
+      h('div', { class: 'progress' }, this.bar, this.text),
+      this.doneBox,
+      h('div', { class: 'plot-grid' }, this.frontPlot.el, this.statsPlot.el));
+    state.on('errors', () => this.updateButtons());
+    this.updateButtons();
+    void this.offerResume();
+  }
+
+  shown(): void {}
+
+  private updateButtons(): void {
+    const bad = this.state.errors.length > 0;
+    this.runBtn.disabled = bad || this.state.running;
+    this.cancelBtn.disabled = !this.state.running;
+    this.why.textContent = bad ? `Fix ${this.state.errors.length} problem(s) in Setup first.` : '';
+  }
+
+  private async offerResume(): Promise<void> {
+    if (!(await storeAvailable())) {
+      this.resumeBox.hidden = false;
+      this.resumeBox.replaceChildren(notice('warn', 'This browser does not allow storage here, so a run cannot survive a reload.'));
+      return;
+    }
+    const rec = await loadRun();
+    if (!rec || rec.state !== 'running') return;
+    const resume = h('button', { type: 'button', class: 'primary', testid: 'resume' }, `Resume from generation ${rec.generation}/${rec.generations}`);
+    const discard = h('button', { type: 'button', testid: 'discard-run' }, 'Discard');
+    resume.addEventListener('click', () => {
+      this.resumeBox.hidden = true;
+      void this.state.setStudy(rec.study).then(() => this.start(rec));
+    });
+    discard.addEventListener('click', () => {
+      this.resumeBox.hidden = true;
+      void clearRun();
+    });
+    this.resumeBox.hidden = false;
+    this.resumeBox.replaceChildren(h('p', {}, `An interrupted run was found (${new Date(rec.savedAt).toLocaleString()}): ${rec.generation} of ${rec.generations} generations completed.`), resume, discard);
+  }
+
+  private cancel(): void {
+    this.abort?.abort();
+    this.cancelBtn.disabled = true;
+    this.text.textContent += ' — cancelling after this generation…';
+  }
+
+  private async start(from: RunRecord | null): Promise<void> {
+    if (this.state.running) return;
+    const study: Study = structuredClone(this.state.study);
+    const generations = study.algorithm.generations;
+    this.state.running = true;
+    this.updateButtons();
+    this.doneBox.replaceChildren();
+    this.stats = [];
+    this.abort = new AbortController();
+    const t0 = performance.now();
+    const g0 = from?.generation ?? 0;
+    this.text.textContent = `generation ${g0}/${generations} · sampling the design of experiments…`;
+    this.bar.value = g0 / Math.max(1, generations);
+    await saveRun({ study, checkpoint: from?.checkpoint ?? null, generation: g0, generations, state: 'running', savedAt: Date.now() });
+    let result: StudyResults | null = null;
+    let failure: string | null = null;
+    try {
+      result = await this.state.engine.call('runStudy', { text: JSON.stringify(study), checkpoint: from?.checkpoint ?? null }, {
+        signal: this.abort.signal,
+        onProgress: (p) => this.progress(p, study, t0, g0),
+      });
+    } catch (e) {
+      failure = e instanceof Error ? e.message : String(e);
+    }
+    this.state.running = false;
+    this.abort = null;
+    this.updateButtons();
+    if (!result) {
+      this.text.textContent = `The run stopped: ${failure}`;
+      this.doneBox.replaceChildren(notice('error', `The run failed: ${failure}`));
+      return;
+    }
+    const rec = await loadRun();
+    if (rec) await saveRun({ ...rec, state: result.cancelled ? 'cancelled' : 'done', generation: result.generation, savedAt: Date.now() });
+    this.state.setResults(result);
+    this.text.textContent = `generation ${result.generation}/${generations} · ${result.cancelled ? 'cancelled; completed generations kept' : 'finished'} · ${result.pareto.length} Pareto designs`;
+    this.bar.value = result.generation / Math.max(1, generations);
+    const show = h('button', { type: 'button', class: 'primary', onclick: () => this.showResults() }, 'Show results');
+    this.doneBox.replaceChildren(h('p', { testid: 'run-done', class: result.cancelled ? 'cancelled' : 'done' },
+      result.cancelled ? `Cancelled after generation ${result.generation}: ${result.pareto.length} Pareto designs kept. ` : `Run finished: ${result.pareto.length} Pareto designs. `, show));
+  }
+
+  private progress(p: RunProgress, study: Study, t0: number, g0: number): void {
+    const done = p.generation - g0;
+    const perGen = done > 0 ? (performance.now() - t0) / 1000 / done : null;
+    const left = perGen === null ? null : perGen * (p.generations - p.generation);
+    this.bar.value = p.generation / Math.max(1, p.generations);
+    this.text.textContent = `generation ${p.generation}/${p.generations} · ETA ${eta(left)} · ${fmt(p.evaluations_per_s, 3)} evaluations/s · ${p.evaluations} evaluations`;
+    if (p.stats) this.stats.push(p.stats);
+    void saveRun({ study, checkpoint: p.checkpoint, generation: p.generation, generations: p.generations, state: 'running', savedAt: Date.now() });
+    void this.drawLive(p, study);
+  }
+
+  /** Live plots; skipped while the previous frame is still being drawn (never queues up). */
+  private async drawLive(p: RunProgress, study: Study): Promise<void> {
+    if (this.drawing) return;
+    this.drawing = true;
+    try {
+      const labels = study.objectives.map((o) => o.metric);
+      const e = this.state.engine;
+      const jobs: Promise<void>[] = [];
+      if (p.front.length && labels.length >= 2) {
+        jobs.push(e.call('chart', { width: 520, height: 340, xLabel: labels[0]!, yLabel: labels[1]!, series: [{ name: 'front', x: p.front.map((f) => f[0]!), y: p.front.map((f) => f[1]!), kind: 'points', colour: 1 }] }).then((c) => this.frontPlot.render(c)));
+      }
+      if (this.stats.length) {
+        const g = this.stats.map((s) => s.generation);
+        jobs.push(e.call('chart', { width: 520, height: 340, xLabel: 'generation', yLabel: 'hypervolume (normalised)', series: [{ name: 'hv', x: g, y: this.stats.map((s) => s.hypervolume), colour: 2 }] }).then((c) => this.statsPlot.render(c)));
+      }
+      await Promise.allSettled(jobs);
+    } finally {
+      this.drawing = false;
+    }
+  }
+}

@@ -1,0 +1,236 @@
+// Setup → Vehicle: parameters grouped as an engineer expects, the damper F(v) plot, the hardpoint
+// table with front and side views, kinematic curves and `.tir` import. Edits go into the study's
+// vehicle (the embedded default becomes an explicit vehicle file on the first edit).
+
+import type { Series, VehicleSpec } from './api';
+import { h } from './dom';
+import { FieldRegistry, numberField } from './fields';
+import { Plot } from './plot';
+import type { AppState } from './state';
+import { getPath, setPath, studyVehicle } from './vehicle';
+
+interface Param {
+  label: string;
+  path: string;
+  unit: string;
+  scale: number;
+}
+
+const DEG = Math.PI / 180;
+const axleParams = (axle: 'front' | 'rear', name: string): Record<string, Param[]> => ({
+  [`Springs (${name})`]: [
+    { label: 'Spring rate', path: `${axle}.spring.rate`, unit: 'N/mm', scale: 1e-3 },
+    { label: 'Bump-stop clearance', path: `${axle}.spring.bump_stop.clearance`, unit: 'mm', scale: 1e3 },
+    { label: 'Bump-stop rate', path: `${axle}.spring.bump_stop.rate`, unit: 'N/mm', scale: 1e-3 },
+    { label: 'Rebound-stop clearance', path: `${axle}.spring.rebound_stop.clearance`, unit: 'mm', scale: 1e3 },
+  ],
+  [`Damper (${name})`]: [
+    { label: 'C1 compression, beyond knee', path: `${axle}.damper.c1`, unit: 'N·s/m', scale: 1 },
+    { label: 'C2 compression, below knee', path: `${axle}.damper.c2`, unit: 'N·s/m', scale: 1 },
+    { label: 'C3 rebound, below knee', path: `${axle}.damper.c3`, unit: 'N·s/m', scale: 1 },
+    { label: 'C4 rebound, beyond knee', path: `${axle}.damper.c4`, unit: 'N·s/m', scale: 1 },
+    { label: 'V1 compression knee', path: `${axle}.damper.v1`, unit: 'm/s', scale: 1 },
+    { label: 'V2 rebound knee', path: `${axle}.damper.v2`, unit: 'm/s', scale: 1 },
+  ],
+  [`Anti-roll bar (${name})`]: [
+    { label: 'Torsional stiffness', path: `${axle}.anti_roll_bar.torsional_stiffness`, unit: 'N·m/deg', scale: DEG },
+    { label: 'Lever arm', path: `${axle}.anti_roll_bar.lever_arm`, unit: 'mm', scale: 1e3 },
+  ],
+  [`Wheel and tyre (${name})`]: [
+    { label: 'Unsprung mass per corner', path: `${axle}.wheel.unsprung_mass`, unit: 'kg', scale: 1 },
+    { label: 'Wheel spin inertia', path: `${axle}.wheel.spin_inertia`, unit: 'kg·m²', scale: 1 },
+    { label: 'Unloaded radius', path: `${axle}.wheel.tyre.unloaded_radius`, unit: 'mm', scale: 1e3 },
+    { label: 'Vertical stiffness', path: `${axle}.wheel.tyre.vertical_stiffness`, unit: 'N/mm', scale: 1e-3 },
+    { label: 'Vertical damping', path: `${axle}.wheel.tyre.vertical_damping`, unit: 'N·s/m', scale: 1 },
+    { label: 'Static toe', path: `${axle}.static_toe`, unit: 'deg', scale: 1 / DEG },
+    { label: 'Static camber', path: `${axle}.static_camber`, unit: 'deg', scale: 1 / DEG },
+  ],
+});
+
+const GROUPS: Record<string, Param[]> = {
+  'Masses and inertias': [
+    { label: 'Sprung mass', path: 'body.mass', unit: 'kg', scale: 1 },
+    { label: 'Roll inertia Ixx', path: 'body.ixx', unit: 'kg·m²', scale: 1 },
+    { label: 'Pitch inertia Iyy', path: 'body.iyy', unit: 'kg·m²', scale: 1 },
+    { label: 'Yaw inertia Izz', path: 'body.izz', unit: 'kg·m²', scale: 1 },
+    { label: 'Product of inertia Ixz', path: 'body.ixz', unit: 'kg·m²', scale: 1 },
+  ],
+  Geometry: [
+    { label: 'CG x', path: 'body.cg.0', unit: 'mm', scale: 1e3 },
+    { label: 'CG y', path: 'body.cg.1', unit: 'mm', scale: 1e3 },
+    { label: 'CG height', path: 'body.cg.2', unit: 'mm', scale: 1e3 },
+    { label: 'Vehicle width', path: 'body.width', unit: 'mm', scale: 1e3 },
+    { label: 'Driver seat x', path: 'seat.driver.0', unit: 'mm', scale: 1e3 },
+    { label: 'Driver seat y', path: 'seat.driver.1', unit: 'mm', scale: 1e3 },
+    { label: 'Driver seat z', path: 'seat.driver.2', unit: 'mm', scale: 1e3 },
+    { label: 'Rack gain', path: 'steering.rack_gain', unit: 'mm/rev', scale: 2e3 * Math.PI },
+  ],
+  ...axleParams('front', 'front'),
+  ...axleParams('rear', 'rear'),
+};
+
+/** Links drawn between hardpoints in the suspension views. */
+const LINKS: Record<'front' | 'rear', [string, string][]> = {
+  front: [['lca_front', 'lca_outer'], ['lca_rear', 'lca_outer'], ['strut_top', 'strut_lower'], ['strut_lower', 'lca_outer'],
+    ['tierod_inner', 'tierod_outer'], ['wheel_centre', 'spindle_inner'], ['spindle_inner', 'lca_outer'], ['spindle_inner', 'strut_lower'],
+    ['spring_lower', 'spring_upper'], ['arb_link_lower', 'arb_link_upper']],
+  rear: [['arm_pivot_inner', 'arm_pivot_outer'], ['arm_pivot_outer', 'wheel_centre'], ['arm_pivot_inner', 'spindle_inner'], ['wheel_centre', 'spindle_inner'],
+    ['spring_lower', 'spring_upper'], ['damper_lower', 'damper_upper'], ['arb_link_lower', 'arb_link_upper']],
+};
+
+export class VehicleSection {
+  readonly el: HTMLElement;
+  private readonly damperPlots = { front: new Plot({ title: 'Front damper F(v)', file: 'damper-front' }), rear: new Plot({ title: 'Rear damper F(v)', file: 'damper-rear' }) };
+  private readonly frontView = new Plot({ title: 'Front view (y–z), both sides', file: 'suspension-front-view' });
+  private readonly sideView = new Plot({ title: 'Side view (x–z), left side', file: 'suspension-side-view' });
+  private readonly kinPlots = [
+    new Plot({ title: 'Camber vs wheel travel', file: 'kinematics-camber' }),
+    new Plot({ title: 'Toe vs wheel travel', file: 'kinematics-toe' }),
+    new Plot({ title: 'Roll-centre height vs wheel travel', file: 'kinematics-roll-centre' }),
+  ];
+  private readonly kinMsg = h('p', { class: 'plot-note', role: 'status' });
+  private readonly tirMsg = h('p', { class: 'plot-note', role: 'status' });
+  private redrawTimer = 0;
+
+  constructor(private readonly state: AppState, private readonly reg: FieldRegistry) {
+    this.el = h('div', { class: 'vehicle' });
+    this.build();
+    state.on('study', () => this.scheduleRedraw());
+  }
+
+  /** The vehicle being edited; the default becomes explicit on first write. */
+  private vehicle(): VehicleSpec {
+    if (this.state.study.vehicle === 'default') this.state.study.vehicle = studyVehicle('default', this.state.catalogs.defaultVehicle);
+    return this.state.study.vehicle as VehicleSpec;
+  }
+
+  private current(): VehicleSpec {
+    return this.state.study.vehicle === 'default' ? this.state.catalogs.defaultVehicle : (this.state.study.vehicle as VehicleSpec);
+  }
+
+  build(): void {
+    this.reg.reset('vehicle.');
+    const groups = Object.entries(GROUPS).map(([name, params]) => {
+      const fields = params.map((p) => numberField(this.reg, this.state, {
+        label: p.label, path: `vehicle.${p.path}`, unit: p.unit, scale: p.scale,
+        get: () => getPath(this.current(), p.path), set: (v) => setPath(this.vehicle(), p.path, v),
+      }));
+      const extra = name.startsWith('Damper') ? this.damperPlots[name.includes('front') ? 'front' : 'rear'].el
+        : name.startsWith('Wheel and tyre') ? this.tirImport(name.includes('front') ? 'front' : 'rear') : null;
+      return h('details', { class: 'group', open: name === 'Masses and inertias' || name.startsWith('Damper (front') },
+        h('summary', {}, name), h('div', { class: 'field-grid' }, ...fields), extra);
+    });
+    this.el.replaceChildren(
+      h('h3', {}, 'Vehicle'), ...groups,
+      h('details', { class: 'group', open: true }, h('summary', {}, 'Hardpoints'),
+        h('div', { class: 'hardpoints' }, this.hardpointTable('front'), this.hardpointTable('rear')),
+        h('div', { class: 'plot-grid' }, this.frontView.el, this.sideView.el)),
+      h('details', { class: 'group', open: true }, h('summary', {}, 'Kinematic curves'), this.kinMsg, h('div', { class: 'plot-grid three' }, ...this.kinPlots.map((p) => p.el))));
+  }
+
+  private tirImport(axle: 'front' | 'rear'): HTMLElement {
+    const file = h('input', { type: 'file', accept: '.tir,text/plain', 'aria-label': `Import ${axle} .tir` });
+    file.addEventListener('change', async () => {
+      const f = file.files?.[0];
+      if (!f) return;
+      const text = await f.text();
+      const errors = await this.state.engine.call('checkTir', { text }).catch((e: unknown) => [{ path: f.name, message: String(e) }]);
+      if (errors.length) {
+        this.tirMsg.textContent = `${f.name}: ${errors.map((e) => `${e.path}: ${e.message}`).join('; ')}`;
+        return;
+      }
+      const v = this.vehicle() as Record<string, unknown> & VehicleSpec;
+      const tyre = ((v[axle] as VehicleSpec)['wheel'] as VehicleSpec)['tyre'] as VehicleSpec;
+      tyre['model'] = { type: 'magic_formula', tir: text };
+      this.tirMsg.textContent = `${f.name} imported for the ${axle} tyres.`;
+      void this.state.changed();
+    });
+    return h('div', { class: 'tir' }, h('label', {}, 'Tyre property file (.tir): ', file), this.tirMsg);
+  }
+
+  private hardpointTable(axle: 'front' | 'rear'): HTMLElement {
+    const hp = (this.current()[axle] as VehicleSpec)['hardpoints'] as Record<string, number[]>;
+    const rows = Object.keys(hp).map((name) => h('tr', {}, h('th', { scope: 'row' }, name),
+      ...[0, 1, 2].map((k) => h('td', {}, numberField(this.reg, this.state, {
+        label: `${axle} ${name} ${'xyz'[k]}`, path: `vehicle.${axle}.hardpoints.${name}[${k}]`, compact: true, scale: 1e3, step: 1,
+        get: () => getPath(this.current(), `${axle}.hardpoints.${name}.${k}`),
+        set: (v) => setPath(this.vehicle(), `${axle}.hardpoints.${name}.${k}`, v),
+      })))));
+    return h('table', { class: 'hp-table', testid: `hardpoints-${axle}` },
+      h('caption', {}, `${axle === 'front' ? 'Front (McPherson)' : 'Rear (trailing arm)'} hardpoints, left side, mm`),
+      h('thead', {}, h('tr', {}, h('th', {}, 'name'), h('th', {}, 'x'), h('th', {}, 'y'), h('th', {}, 'z'))),
+      h('tbody', {}, ...rows));
+  }
+
+  shown(): void {
+    this.scheduleRedraw(0);
+  }
+
+  private scheduleRedraw(ms = 120): void {
+    clearTimeout(this.redrawTimer);
+    this.redrawTimer = window.setTimeout(() => void this.redraw(), ms);
+  }
+
+  private async redraw(): Promise<void> {
+    if (!this.el.isConnected || this.el.closest('[hidden]')) return;
+    const v = this.current();
+    const e = this.state.engine;
+    const jobs: Promise<unknown>[] = [];
+    for (const axle of ['front', 'rear'] as const) {
+      const d = (v[axle] as VehicleSpec)['damper'] as Record<string, number>;
+      jobs.push(e.call('damperCurve', { damper: JSON.stringify(d), v_max: 1.0, n: 201 })
+        .then((c) => e.call('chart', { width: 460, height: 260, xLabel: 'extension velocity v (m/s)', yLabel: 'force F (N)', series: [{ name: 'F(v)', x: c.v, y: c.force, colour: axle === 'front' ? 1 : 2 }] }))
+        .then((c) => this.damperPlots[axle].render(c)));
+    }
+    const [fv, sv] = this.views(v);
+    jobs.push(e.call('chart', { width: 520, height: 320, xLabel: 'y (mm)', yLabel: 'z (mm)', series: fv }).then((c) => this.frontView.render(c)));
+    jobs.push(e.call('chart', { width: 520, height: 320, xLabel: 'x (mm)', yLabel: 'z (mm)', series: sv }).then((c) => this.sideView.render(c)));
+    jobs.push(this.kinematics(v));
+    await Promise.allSettled(jobs);
+  }
+
+  private views(v: VehicleSpec): [Series[], Series[]] {
+    const front: Series[] = [];
+    const side: Series[] = [];
+    for (const axle of ['front', 'rear'] as const) {
+      const hp = (v[axle] as VehicleSpec)['hardpoints'] as Record<string, number[]>;
+      const colour = axle === 'front' ? 1 : 2;
+      for (const [a, b] of LINKS[axle]) {
+        const p = hp[a];
+        const q = hp[b];
+        if (!p || !q) continue;
+        side.push({ name: `${a}-${b}`, x: [p[0]! * 1e3, q[0]! * 1e3], y: [p[2]! * 1e3, q[2]! * 1e3], colour });
+        if (axle === 'front') {
+          front.push({ name: `${a}-${b}`, x: [p[1]! * 1e3, q[1]! * 1e3], y: [p[2]! * 1e3, q[2]! * 1e3], colour });
+          front.push({ name: `${a}-${b} R`, x: [-p[1]! * 1e3, -q[1]! * 1e3], y: [p[2]! * 1e3, q[2]! * 1e3], colour });
+        }
+      }
+      const pts = Object.values(hp);
+      side.push({ name: `${axle} points`, x: pts.map((p) => p[0]! * 1e3), y: pts.map((p) => p[2]! * 1e3), kind: 'points', colour: 0 });
+      if (axle === 'front') front.push({ name: 'points', x: [...pts.map((p) => p[1]! * 1e3), ...pts.map((p) => -p[1]! * 1e3)], y: [...pts, ...pts].map((p) => p[2]! * 1e3), kind: 'points', colour: 0 });
+    }
+    return [front, side];
+  }
+
+  private async kinematics(v: VehicleSpec): Promise<void> {
+    let k;
+    try {
+      k = await this.state.engine.call('kinematics', { vehicle: JSON.stringify(v) });
+      this.kinMsg.textContent = '';
+    } catch (e) {
+      this.kinMsg.textContent = `Kinematic curves unavailable: ${e instanceof Error ? e.message : String(e)}`;
+      return;
+    }
+    const mm = k.travel.map((t) => t * 1e3);
+    const deg = (a: number[]) => a.map((x) => x / DEG);
+    const specs: [string, (s: 'front' | 'rear') => number[]][] = [
+      ['camber (deg)', (s) => deg(k.front && s === 'front' ? k.front.camber : k.rear.camber)],
+      ['toe (deg)', (s) => deg(s === 'front' ? k.front.toe : k.rear.toe)],
+      ['roll-centre height (mm)', (s) => (s === 'front' ? k.front.roll_centre_height : k.rear.roll_centre_height).map((x) => x * 1e3)],
+    ];
+    await Promise.allSettled(specs.map(([label, get], i) => this.state.engine.call('chart', {
+      width: 400, height: 260, xLabel: 'wheel travel (mm, + bump)', yLabel: label,
+      series: [{ name: 'front', x: mm, y: get('front'), colour: 1 }, { name: 'rear', x: mm, y: get('rear'), colour: 2 }],
+    }).then((c) => this.kinPlots[i]!.render(c))));
+  }
+}

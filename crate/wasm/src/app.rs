@@ -34,3 +34,42 @@ pub fn render_matrix(spec: JsValue) -> Result<JsValue, JsError> {
     let spec: chart::MatrixSpec = from_js(spec, "matrix")?;
     to_js(&chart::render_matrix(&spec).map_err(|e| JsError::new(&e))?)
 }
+
+/// The piecewise damper force of olley-core (paper eq. 4) at `n` velocities over [−v_max, v_max]:
+/// `{v, force}` (m/s, N) for the live F(v) plot.
+#[wasm_bindgen]
+pub fn damper_curve(damper: &str, v_max: f64, n: usize) -> Result<JsValue, JsError> {
+    let d: olley_core::vehicle::PiecewiseDamper = serde_json::from_str(damper).map_err(|e| JsError::new(&format!("damper: {e}")))?;
+    to_js(&damper_samples(&d, v_max, n))
+}
+
+#[derive(Serialize)]
+struct Curve {
+    v: Vec<f64>,
+    force: Vec<f64>,
+}
+
+fn damper_samples(d: &olley_core::vehicle::PiecewiseDamper, v_max: f64, n: usize) -> Curve {
+    let n = n.clamp(2, 2001);
+    let v_max = if v_max.is_finite() && v_max > 0.0 { v_max } else { 1.0 };
+    let v: Vec<f64> = (0..n).map(|i| -v_max + 2.0 * v_max * i as f64 / (n - 1) as f64).collect();
+    let force = v.iter().map(|&x| d.force(x)).collect();
+    Curve { v, force }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn damper_samples_are_the_core_force_at_symmetric_velocities() {
+        let d = olley_core::vehicle::default::default_vehicle().front.damper;
+        let c = damper_samples(&d, 0.5, 11);
+        assert_eq!(c.v.len(), 11);
+        assert_eq!(c.v[0], -0.5);
+        assert_eq!(c.v[10], 0.5);
+        for (v, f) in c.v.iter().zip(&c.force) {
+            assert_eq!(*f, d.force(*v));
+        }
+    }
+}

@@ -168,7 +168,9 @@ export class ExploreView implements View {
   }
 
   private async applyDesign(id: number): Promise<void> {
-    const v = await this.state.engine.call('designVehicle', { text: this.state.studyText(), design: id });
+    const d = this.state.results?.pareto.find((x) => x.id === id);
+    if (!d) return;
+    const v = await this.state.engine.call('designVehicle', { text: this.state.studyText(), variables: d.variables });
     this.vehicle = v;
     this.syncSliders();
     this.update();

@@ -36,7 +36,7 @@ export interface AppApi {
   chart: { req: ChartSpec; res: RenderedChart; progress: never };
   matrix: { req: MatrixSpec; res: RenderedChart; progress: never };
   runStudy: { req: { text: string; checkpoint: string | null }; res: StudyResults; progress: RunProgress };
-  designVehicle: { req: { text: string; design: number }; res: VehicleSpec; progress: never };
+  designVehicle: { req: { text: string; variables: number[] }; res: VehicleSpec; progress: never };
   /** The piecewise damper force (olley-core eq. 4) sampled over [-v_max, v_max]. */
   damperCurve: { req: { damper: string; v_max: number; n: number }; res: { v: number[]; force: number[] }; progress: never };
   checkTir: { req: { text: string }; res: FieldError[]; progress: never };

@@ -66,7 +66,7 @@ export class HandlingSection {
     this.msg.textContent = 'Computing…';
     const original = this.state.study.vehicle === 'default' ? this.state.catalogs.defaultVehicle : (this.state.study.vehicle as VehicleSpec);
     const cars: Car[] = [];
-    for (const [i, d] of this.designs.entries()) cars.push({ label: `Design ${i + 1}`, colour: 1 + (i % 5), vehicle: await e.call('designVehicle', { text, design: d.id }) });
+    for (const [i, d] of this.designs.entries()) cars.push({ label: `Design ${i + 1}`, colour: 1 + (i % 5), vehicle: await e.call('designVehicle', { text, variables: d.variables }) });
     cars.push({ label: 'Original', colour: 0, vehicle: original });
     const plots: Plot[] = [];
     const problems: string[] = [];

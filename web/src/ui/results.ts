@@ -204,7 +204,9 @@ export class ResultsView implements View {
   private async exportVehicle(): Promise<void> {
     const id = this.state.selected[0];
     if (id === undefined) return;
-    const v = await this.state.engine.call('designVehicle', { text: this.state.studyText(), design: id });
+    const d = this.designs.find((x) => x.id === id);
+    if (!d) return;
+    const v = await this.state.engine.call('designVehicle', { text: this.state.studyText(), variables: d.variables });
     download(`design-${id}.vehicle.json`, JSON.stringify(v, null, 2) + '\n', 'application/json');
   }
 }

@@ -1,0 +1,97 @@
+// Worker-side handlers of the app's methods (spread into web/src/worker/handlers.ts). Each one is
+// a call into olley-wasm, which is itself a thin translation to olley-core. A wasm function that
+// this build does not have yet becomes a readable error, not a crash.
+
+import type { ChartSpec, ExploreResult, FieldError, KinematicCurves, ManoeuvreHistory, MatrixSpec, MetricInfo, RenderedChart, Study, StudyResults, VariableInfo, VehicleSpec, GenerationStats } from './api';
+import type { AppApi, AppMethod, RunProgress } from './protocol-app';
+
+/** A study run held by the worker (olley-wasm's StudyRunner). */
+interface Runner {
+  finished(): boolean;
+  /** Runs the next step (the DOE first, then one generation) and reports progress. */
+  step(): { generation: number; generations: number; evaluations: number; evaluations_per_s: number; stats: GenerationStats | null; front: number[][] };
+  checkpoint(): string;
+  results(cancelled: boolean): StudyResults;
+  free(): void;
+}
+
+/** The olley-wasm exports the app uses. */
+export interface AppWasm {
+  metric_catalog(): MetricInfo[];
+  variable_catalog(): VariableInfo[];
+  default_study(): Study;
+  default_vehicle(): VehicleSpec;
+  validate_study(text: string): FieldError[];
+  damper_curve(damper: string, vMax: number, n: number): { v: number[]; force: number[] };
+  render_chart(spec: ChartSpec): RenderedChart;
+  render_matrix(spec: MatrixSpec): RenderedChart;
+  explore(vehicle: string, speedKmh: number, roadClass: string): ExploreResult;
+  kinematic_curves(vehicle: string): KinematicCurves;
+  manoeuvre(vehicle: string, kind: string): ManoeuvreHistory;
+  design_vehicle(study: string, variables: Float64Array): VehicleSpec;
+  check_tir(text: string): FieldError[];
+  StudyRunner: { start(study: string): Runner; resume(study: string, checkpoint: string): Runner };
+}
+
+export interface AppContext<P> {
+  wasm: unknown;
+  progress(event: P): void;
+  readonly cancelled: boolean;
+  checkpoint(): Promise<void>;
+}
+
+type AppHandler<M extends AppMethod> = (payload: AppApi[M]['req'], ctx: AppContext<AppApi[M]['progress']>) => Promise<AppApi[M]['res']> | AppApi[M]['res'];
+
+function fn<K extends keyof AppWasm>(wasm: unknown, name: K): AppWasm[K] {
+  const f = (wasm as Partial<AppWasm>)[name];
+  if (f === undefined) throw new Error(`this build of Olley does not provide ${name} yet`);
+  return f as AppWasm[K];
+}
+
+/** wasm-bindgen errors arrive as Error objects whose message is olley-core's Display text. */
+function call<K extends keyof AppWasm>(wasm: unknown, name: K, ...args: unknown[]): ReturnType<Extract<AppWasm[K], (...a: never[]) => unknown>> {
+  const f = fn(wasm, name) as unknown as (...a: unknown[]) => unknown;
+  return f(...args) as ReturnType<Extract<AppWasm[K], (...a: never[]) => unknown>>;
+}
+
+export const appHandlers: { [M in AppMethod]: AppHandler<M> } = {
+  catalogs(_p, { wasm }) {
+    return {
+      metrics: call(wasm, 'metric_catalog'),
+      variables: call(wasm, 'variable_catalog'),
+      defaultStudy: call(wasm, 'default_study'),
+      defaultVehicle: call(wasm, 'default_vehicle'),
+    };
+  },
+  validateStudy: ({ text }, { wasm }) => call(wasm, 'validate_study', text),
+  explore: ({ vehicle, speed_kmh, road_class }, { wasm }) => call(wasm, 'explore', vehicle, speed_kmh, road_class),
+  kinematics: ({ vehicle }, { wasm }) => call(wasm, 'kinematic_curves', vehicle),
+  manoeuvre: ({ vehicle, kind }, { wasm }) => call(wasm, 'manoeuvre', vehicle, kind),
+  chart: (spec, { wasm }) => call(wasm, 'render_chart', spec),
+  matrix: (spec, { wasm }) => call(wasm, 'render_matrix', spec),
+  damperCurve: ({ damper, v_max, n }, { wasm }) => call(wasm, 'damper_curve', damper, v_max, n),
+  designVehicle: ({ text, variables }, { wasm }) => call(wasm, 'design_vehicle', text, Float64Array.from(variables)),
+  checkTir: ({ text }, { wasm }) => call(wasm, 'check_tir', text),
+
+  async runStudy({ text, checkpoint }, ctx) {
+    const R = fn(ctx.wasm, 'StudyRunner');
+    const run = checkpoint ? R.resume(text, checkpoint) : R.start(text);
+    try {
+      let cancelled = false;
+      while (!run.finished()) {
+        const p = run.step();
+        const event: RunProgress = { ...p, checkpoint: run.checkpoint() };
+        ctx.progress(event);
+        // Yield so a cancel message is seen; stop at this generation boundary if asked.
+        await ctx.checkpoint();
+        if (ctx.cancelled) {
+          cancelled = !run.finished();
+          break;
+        }
+      }
+      return run.results(cancelled);
+    } finally {
+      run.free();
+    }
+  },
+};

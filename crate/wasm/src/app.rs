@@ -6,7 +6,7 @@ use wasm_bindgen::prelude::*;
 
 use crate::chart;
 
-fn to_js<T: Serialize + ?Sized>(v: &T) -> Result<JsValue, JsError> {
+pub(crate) fn to_js<T: Serialize + ?Sized>(v: &T) -> Result<JsValue, JsError> {
     // Plain objects (not ES Maps) so the page can read fields directly.
     v.serialize(&serde_wasm_bindgen::Serializer::json_compatible()).map_err(|e| JsError::new(&e.to_string()))
 }

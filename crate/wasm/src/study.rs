@@ -1,0 +1,118 @@
+//! Study functions for the page: the catalogs, the default study, validation with every field
+//! error, and a design applied to the study's vehicle. Each is a call into olley-core's study.
+
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+use crate::app::to_js;
+use olley_core::study::{self, variables, StudyFile};
+use olley_core::OlleyError;
+
+/// A field-level error as the page shows it: `{path, message}`.
+#[derive(Serialize, Debug, PartialEq)]
+pub struct FieldError {
+    pub path: String,
+    pub message: String,
+}
+
+impl From<OlleyError> for FieldError {
+    fn from(e: OlleyError) -> Self {
+        match e {
+            OlleyError::Validation { path, message } => FieldError { path, message },
+            other => FieldError { path: String::new(), message: other.to_string() },
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct VariableInfo {
+    id: String,
+    unit: &'static str,
+    group: &'static str,
+}
+
+/// Every problem of a study file, each naming its field path; empty when the study is valid.
+pub fn study_errors(text: &str) -> Vec<FieldError> {
+    match StudyFile::from_json(text) {
+        Err(e) => vec![e.into()],
+        Ok(file) => match study::validate(&file) {
+            Ok(_) => vec![],
+            Err(errs) => errs.into_iter().map(FieldError::from).collect(),
+        },
+    }
+}
+
+/// Parses and validates, or the first error as a JS exception.
+pub fn resolve(text: &str) -> Result<study::Study, JsError> {
+    let file = StudyFile::from_json(text).map_err(|e| JsError::new(&e.to_string()))?;
+    study::validate_one(&file).map_err(|e| JsError::new(&e.to_string()))
+}
+
+#[wasm_bindgen]
+pub fn validate_study(text: &str) -> Result<JsValue, JsError> {
+    to_js(&study_errors(text))
+}
+
+#[wasm_bindgen]
+pub fn default_study() -> Result<JsValue, JsError> {
+    to_js(&StudyFile::default_study())
+}
+
+/// The design-variable catalog: `[{id, unit, group}]`.
+#[wasm_bindgen]
+pub fn variable_catalog() -> Result<JsValue, JsError> {
+    let list: Vec<VariableInfo> = variables::catalog().iter().map(|d| VariableInfo { id: d.id.clone(), unit: d.unit.symbol(), group: d.group }).collect();
+    to_js(&list)
+}
+
+/// The study's vehicle with a design's values (SI, enabled variables in file order) written in:
+/// a vehicle file the CLI reads.
+pub fn design_spec(study: &study::Study, values: &[f64]) -> Result<olley_core::vehicle::VehicleSpec, String> {
+    if values.len() != study.variables.len() {
+        return Err(format!("a design of this study has {} values, got {}", study.variables.len(), values.len()));
+    }
+    if let Some(i) = values.iter().position(|v| !v.is_finite()) {
+        return Err(format!("design value {i} is not a finite number"));
+    }
+    let mut v = study.vehicle.clone();
+    for (var, &x) in study.variables.iter().zip(values) {
+        var.def.accessor.set(&mut v, x);
+    }
+    Ok(v)
+}
+
+#[wasm_bindgen]
+pub fn design_vehicle(study_text: &str, values: &[f64]) -> Result<JsValue, JsError> {
+    let s = resolve(study_text)?;
+    to_js(&design_spec(&s, values).map_err(|e| JsError::new(&e))?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_study_is_valid_and_broken_fields_name_their_path() {
+        let mut s = StudyFile::default_study();
+        assert_eq!(study_errors(&s.to_json()), vec![]);
+        s.variables[3].lower = s.variables[3].upper + 1.0;
+        s.algorithm.population = 0;
+        let errs = study_errors(&s.to_json());
+        assert!(errs.iter().any(|e| e.path.starts_with("variables[3]")), "{errs:?}");
+        assert!(errs.iter().all(|e| !e.message.is_empty()));
+        let bad = study_errors("{\"version\": 1, \"vehicle\": \"default\", \"surprise\": 1}");
+        assert_eq!(bad.len(), 1);
+        assert!(!study_errors("not json").is_empty());
+    }
+
+    #[test]
+    fn the_reference_design_gives_back_the_reference_vehicle() {
+        let s = study::validate_one(&StudyFile::default_study()).map_err(|e| e.to_string()).unwrap();
+        let reference: Vec<f64> = s.variables.iter().map(|v| v.reference).collect();
+        assert_eq!(design_spec(&s, &reference).unwrap(), s.vehicle);
+        let mut moved = reference.clone();
+        moved[0] += 0.001;
+        assert_ne!(design_spec(&s, &moved).unwrap(), s.vehicle);
+        assert!(design_spec(&s, &reference[1..]).is_err());
+    }
+}

@@ -113,6 +113,11 @@ fn err(e: impl std::fmt::Display) -> String {
     format!("chart: {e}")
 }
 
+/// Tick label of `v` on an axis spanning `span`: values that are zero up to rounding print as 0.
+pub fn tick_on(v: f64, span: f64) -> String {
+    tick(if v.abs() < 1e-9 * span.abs() { 0.0 } else { v })
+}
+
 /// Number formatter for ticks: short, no float noise.
 pub fn tick(v: f64) -> String {
     let a = v.abs();
@@ -170,8 +175,8 @@ pub fn render_chart(spec: &ChartSpec) -> Result<Rendered, String> {
             .y_desc(spec.y_label.as_str())
             .label_style((FONT, 13))
             .axis_desc_style((FONT, 14))
-            .x_label_formatter(&|v| if log { tick(10f64.powf(*v)) } else { tick(*v) })
-            .y_label_formatter(&|v| tick(*v))
+            .x_label_formatter(&|v| if log { tick(10f64.powf(*v)) } else { tick_on(*v, xr.1 - xr.0) })
+            .y_label_formatter(&|v| tick_on(*v, yr.1 - yr.0))
             .draw()
             .map_err(err)?;
         for b in &spec.bands {
@@ -210,8 +215,8 @@ fn matrix_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, spec: &MatrixSpec, i:
         .x_labels(3)
         .y_labels(3)
         .label_style((FONT, 10))
-        .x_label_formatter(&|v| tick(*v))
-        .y_label_formatter(&|v| tick(*v))
+        .x_label_formatter(&|v| tick_on(*v, xr.1 - xr.0))
+        .y_label_formatter(&|v| tick_on(*v, yr.1 - yr.0))
         .draw()
         .map_err(err)?;
     if i == j {
@@ -309,5 +314,7 @@ mod tests {
         assert_eq!(tick(-0.0), "0");
         assert_eq!(tick(120000.0), "1.2e5");
         assert_eq!(tick(1.0 / 3.0), "0.3333");
+        assert_eq!(tick_on(-2.2e-16, 2.0), "0");
+        assert_eq!(tick_on(0.001, 2.0), "0.001");
     }
 }

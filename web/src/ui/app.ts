@@ -90,7 +90,7 @@ export async function startApp(root: HTMLElement, engine: Caller): Promise<void>
     views[id].shown();
   }
   const share = new SharePanel(state);
-  root.querySelector('.app-header .share-slot')?.append(share.el);
+  document.querySelector('.app-header .share-slot')?.append(share.el);
   root.append(tablist, panels);
   select(fromLink.kind === 'study' && state.selected.length ? 'results' : 'setup');
 }

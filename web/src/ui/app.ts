@@ -32,6 +32,8 @@ export async function startApp(root: HTMLElement, engine: Caller): Promise<void>
     return;
   }
   const state = new AppState(engine, catalogs);
+  // For scripting and the end-to-end tests (read-only use): the app's state.
+  (globalThis as { olleyApp?: AppState }).olleyApp = state;
   const fromLink = await studyFromHash(location.hash);
   if (fromLink.kind === 'error') {
     status.append(notice('warn', `${fromLink.message} The default study is loaded instead.`));
@@ -92,5 +94,5 @@ export async function startApp(root: HTMLElement, engine: Caller): Promise<void>
   const share = new SharePanel(state);
   document.querySelector('.app-header .share-slot')?.append(share.el);
   root.append(tablist, panels);
-  select(fromLink.kind === 'study' && state.selected.length ? 'results' : 'setup');
+  select('setup');
 }

@@ -210,7 +210,8 @@ export class ExploreView implements View {
     }
     this.message.textContent = r.evaluation.valid ? '' : `Invalid design: ${r.evaluation.reason ?? 'unknown reason'}`;
     this.showMetrics(r);
-    if (seq === this.seq) void this.drawPlots(r);
+    // While the user keeps moving a slider, metrics first: plots only for the settled state.
+    if (seq === this.seq && !this.queued) void this.drawPlots(r);
   }
 
   private showMetrics(r: ExploreResult): void {

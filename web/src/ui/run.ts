@@ -30,6 +30,8 @@ export class RunView implements View {
   private abort: AbortController | null = null;
   private stats: GenerationStats[] = [];
   private drawing = false;
+  /** IndexedDB writes in order: a late progress write must not overwrite the final state. */
+  private saving: Promise<void> = Promise.resolve();
 
   constructor(private readonly state: AppState, private readonly showResults: () => void) {
     this.runBtn.addEventListener('click', () => void this.start(null));
@@ -114,6 +116,7 @@ export class RunView implements View {
       this.doneBox.replaceChildren(notice('error', `The run failed: ${failure}`));
       return;
     }
+    await this.saving;
     const rec = await loadRun();
     if (rec) await saveRun({ ...rec, state: result.cancelled ? 'cancelled' : 'done', generation: result.generation, savedAt: Date.now() });
     this.state.setResults(result);
@@ -124,6 +127,10 @@ export class RunView implements View {
       result.cancelled ? `Cancelled after generation ${result.generation}: ${result.pareto.length} Pareto designs kept. ` : `Run finished: ${result.pareto.length} Pareto designs. `, show));
   }
 
+  private save(rec: RunRecord): void {
+    this.saving = this.saving.then(() => saveRun(rec));
+  }
+
   private progress(p: RunProgress, study: Study, t0: number, g0: number): void {
     const done = p.generation - g0;
     const perGen = done > 0 ? (performance.now() - t0) / 1000 / done : null;
@@ -131,7 +138,7 @@ export class RunView implements View {
     this.bar.value = p.generation / Math.max(1, p.generations);
     this.text.textContent = `generation ${p.generation}/${p.generations} · ETA ${eta(left)} · ${fmt(p.evaluations_per_s, 3)} evaluations/s · ${p.evaluations} evaluations`;
     if (p.stats) this.stats.push(p.stats);
-    void saveRun({ study, checkpoint: p.checkpoint, generation: p.generation, generations: p.generations, state: 'running', savedAt: Date.now() });
+    this.save({ study, checkpoint: p.checkpoint, generation: p.generation, generations: p.generations, state: 'running', savedAt: Date.now() });
     void this.drawLive(p, study);
   }
 

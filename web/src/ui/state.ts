@@ -65,9 +65,10 @@ export class AppState {
     return e ? e.message : null;
   }
 
+  /** New results; selected ids that exist in them stay selected (e.g. from a share link). */
   setResults(r: StudyResults | null): void {
     this.results = r;
-    this.selected = [];
+    this.selected = r ? this.selected.filter((id) => r.pareto.some((d) => d.id === id)) : [];
     this.emit('results');
     this.emit('selection');
   }

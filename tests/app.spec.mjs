@@ -153,19 +153,19 @@ describe('app', () => {
   test('a share link reproduces pareto-count and the first design in a fresh browser', async (t) => {
     if (!canRun) return t.skip('the study run loop is not in this build yet');
     assert.ok(shared, 'needs the previous test');
-    const t = await open({ coi: true, sw: false });
+    const b = await open({ coi: true, sw: false });
     try {
       // Same study, served from another origin (a fresh server): keep only the fragment.
-      const url = t.url.replace(/\/?$/, '/') + shared.url.slice(shared.url.indexOf('#'));
-      await ready(t.page, url);
-      await runToEnd(t.page);
-      await tid(t.page, 'results-tab').click();
-      assert.equal(Number(await tid(t.page, 'pareto-count').textContent()), shared.count);
-      await t.page.locator('[data-testid="comparison-table"] tbody tr').first().waitFor();
-      assert.deepEqual(await firstDesignColumn(t.page), shared.col);
-      assert.deepEqual(t.errors, []);
+      const url = b.url.replace(/\/?$/, '/') + shared.url.slice(shared.url.indexOf('#'));
+      await ready(b.page, url);
+      await runToEnd(b.page);
+      await tid(b.page, 'results-tab').click();
+      assert.equal(Number(await tid(b.page, 'pareto-count').textContent()), shared.count);
+      await b.page.locator('[data-testid="comparison-table"] tbody tr').first().waitFor();
+      assert.deepEqual(await firstDesignColumn(b.page), shared.col);
+      assert.deepEqual(b.errors, []);
     } finally {
-      await t.close();
+      await b.close();
     }
   });
 

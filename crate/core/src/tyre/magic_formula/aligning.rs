@@ -2,7 +2,7 @@
 //! Mz = −t·F'y + Mzr + s·Fx, pneumatic trail t and residual torque Mzr evaluated at the
 //! equivalent slip angles αeq = atan(sqrt(tan²α + (Kx/Ky)²·κ²))·sgn(α).
 
-use super::pure::{sgn, Lateral};
+use super::pure::{cos_atan, sgn, Lateral};
 use super::{MagicFormula, Slip};
 use crate::math::{atan, cos, tan};
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2};
@@ -19,8 +19,8 @@ fn equivalent(a: f64, rk2: f64) -> f64 {
 
 impl MagicFormula {
     /// Mz (N·m). `lat` is the pure lateral evaluation at the actual camber, `kx` the longitudinal
-    /// slip stiffness, `fx`/`fy` the combined forces and `fy_trail` the combined side force at zero
-    /// camber (F'y) on which the pneumatic trail acts.
+    /// slip stiffness, `fx`/`fy` the combined forces and `fy_trail` the combined side force without its
+    /// κ-induced part (F'y = Fy − SVyκ, PAC2002) on which the pneumatic trail acts.
     ///
     /// - Trail: t = Dt·cos(Ct·atan(Bt·αt − Et·(Bt·αt − atan(Bt·αt))))·cos α, αt = α + SHt,
     ///   SHt = QHZ1 + QHZ2·dfz + (QHZ3 + QHZ4·dfz)·γz,
@@ -51,7 +51,7 @@ impl MagicFormula {
         let ar_eq = equivalent(ar, rk2);
         let bta = bt * at_eq;
         let t = dt * cos(ct * atan(bta - et * (bta - atan(bta)))) * cos_a;
-        let mzr = dr * cos(atan(br * ar_eq)) * cos_a;
+        let mzr = dr * cos_atan(br * ar_eq) * cos_a;
         let arm = (c.ssz1 + c.ssz2 * (fy / self.fz0) + (c.ssz3 + c.ssz4 * dfz) * gz) * self.r0 * c.ls;
         -t * fy_trail + mzr + arm * fx
     }

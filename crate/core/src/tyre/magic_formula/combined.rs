@@ -3,6 +3,7 @@
 //! G = cos(C·atan(B·x − E·(B·x − atan(B·x)))) / G0, normalised to 1 at zero cross-slip and kept
 //! ≥ 0 as the book requires.
 
+use super::pure::cos_atan;
 use super::{MagicFormula, Slip};
 use crate::math::{atan, cos, sin};
 use crate::tyre::TyreForces;
@@ -17,6 +18,9 @@ fn weight_shape(b: f64, c: f64, e: f64, x: f64) -> f64 {
 /// G = shape(x + shift)/shape(shift), clipped to [0, ∞).
 #[inline]
 fn weight(b: f64, c: f64, e: f64, x: f64, shift: f64) -> f64 {
+    if shift == 0.0 {
+        return weight_shape(b, c, e, x).max(0.0); // shape(0) = 1
+    }
     let g0 = weight_shape(b, c, e, shift);
     if g0.abs() < 1e-9 {
         return 1.0;
@@ -30,7 +34,7 @@ impl MagicFormula {
     pub(crate) fn g_x_alpha(&self, s: &Slip) -> f64 {
         let c = &self.c;
         let gx = s.gamma * c.lgax;
-        let b = (c.rbx1 + c.rbx3 * gx * gx) * cos(atan(c.rbx2 * s.kappa)) * c.lxal;
+        let b = (c.rbx1 + c.rbx3 * gx * gx) * cos_atan(c.rbx2 * s.kappa) * c.lxal;
         let e = (c.rex1 + c.rex2 * s.dfz).min(1.0);
         weight(b, c.rcx1, e, s.alpha, c.rhx1)
     }
@@ -40,7 +44,7 @@ impl MagicFormula {
     /// SHyκ = RHY1 + RHY2·dfz.
     pub(crate) fn g_y_kappa(&self, s: &Slip) -> f64 {
         let c = &self.c;
-        let b = c.rby1 * cos(atan(c.rby2 * (s.alpha - c.rby3))) * c.lyka;
+        let b = c.rby1 * cos_atan(c.rby2 * (s.alpha - c.rby3)) * c.lyka;
         let e = (c.rey1 + c.rey2 * s.dfz).min(1.0);
         weight(b, c.rcy1, e, s.kappa, c.rhy1 + c.rhy2 * s.dfz)
     }
@@ -49,8 +53,11 @@ impl MagicFormula {
     /// DVyκ = μy·Fz·(RVY1 + RVY2·dfz + RVY3·γ)·cos(atan(RVY4·α)).
     fn svy_kappa(&self, s: &Slip, mu_y: f64) -> f64 {
         let c = &self.c;
+        if c.rvy1 == 0.0 && c.rvy2 == 0.0 && c.rvy3 == 0.0 {
+            return 0.0; // no κ-induced side force in this file
+        }
         let gy = s.gamma * c.lgay;
-        let dv = mu_y * s.fz * (c.rvy1 + c.rvy2 * s.dfz + c.rvy3 * gy) * cos(atan(c.rvy4 * s.alpha));
+        let dv = mu_y * s.fz * (c.rvy1 + c.rvy2 * s.dfz + c.rvy3 * gy) * cos_atan(c.rvy4 * s.alpha);
         dv * sin(c.rvy5 * atan(c.rvy6 * s.kappa)) * c.lvyka
     }
 
@@ -59,13 +66,13 @@ impl MagicFormula {
     pub(crate) fn combined(&self, s: &Slip) -> TyreForces {
         let lon = self.longitudinal_pure(s);
         let lat = self.lateral_pure(s, s.gamma);
-        let gyk = self.g_y_kappa(s);
-        let fx = self.g_x_alpha(s) * lon.fx;
-        let fy = gyk * lat.fy + self.svy_kappa(s, lat.mu);
-        // Trail acts on the side force without camber (MF-Tyre 6.1 / Pacejka 2012 F'y): camber's
-        // own moment is the residual torque's QDZ8/QDZ9 terms.
-        let fy_trail = if s.gamma == 0.0 { lat.fy } else { self.lateral_pure(s, 0.0).fy };
-        let mz = self.aligning_moment(s, &lat, lon.kx, fx, fy, gyk * fy_trail);
+        // With zero cross-slip and no shift the weights are exactly 1: skip their evaluation.
+        let gyk = if s.kappa == 0.0 && self.c.rhy1 == 0.0 && self.c.rhy2 == 0.0 { 1.0 } else { self.g_y_kappa(s) };
+        let gxa = if s.alpha == 0.0 && self.c.rhx1 == 0.0 { 1.0 } else { self.g_x_alpha(s) };
+        let fx = gxa * lon.fx;
+        let fy_trail = gyk * lat.fy; // F'y = Fy − SVyκ (PAC2002)
+        let fy = fy_trail + self.svy_kappa(s, lat.mu);
+        let mz = self.aligning_moment(s, &lat, lon.kx, fx, fy, fy_trail);
         TyreForces { fx, fy, mz }
     }
 }

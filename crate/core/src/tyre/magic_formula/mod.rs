@@ -31,7 +31,6 @@ pub use coefficients::MfCoefficients;
 
 use super::tir::{TirFile, TirValue};
 use super::{TyreForceModel, TyreForces, TyreInput};
-use crate::math::{atan, sin};
 use crate::{OlleyError, Result};
 
 /// A Magic Formula tyre ready to evaluate: all lookups and unit conversions done at construction.
@@ -225,7 +224,7 @@ impl TyreForceModel for MagicFormula {
         let fz = if fz.is_nan() { self.fz_relax_min } else { fz.clamp(self.fz_relax_min, self.fz_max) };
         let c = &self.c;
         if c.pty1 > 0.0 {
-            c.pty1 * sin(2.0 * atan(fz / (c.pty2 * self.fz0))) * self.r0 * c.lfzo * c.lsgal
+            c.pty1 * pure::sin_2atan(fz / (c.pty2 * self.fz0)) * self.r0 * c.lfzo * c.lsgal
         } else {
             1.5 * self.r0 * self.lateral_slip_stiffness(fz, 0.0) / self.lateral_slip_stiffness(self.fz0, 0.0) * c.lsgal
         }

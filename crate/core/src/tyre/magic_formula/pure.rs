@@ -20,6 +20,18 @@ pub(crate) fn stiffness_factor(k: f64, c: f64, d: f64) -> f64 {
     if cd.abs() > 1e-12 { k / cd } else { 0.0 }
 }
 
+/// sin(2·atan(x)) = 2x/(1 + x²), exactly, without transcendental calls.
+#[inline]
+pub(crate) fn sin_2atan(x: f64) -> f64 {
+    2.0 * x / (1.0 + x * x)
+}
+
+/// cos(atan(x)) = 1/sqrt(1 + x²), exactly, without transcendental calls.
+#[inline]
+pub(crate) fn cos_atan(x: f64) -> f64 {
+    1.0 / (1.0 + x * x).sqrt()
+}
+
 /// Sign with sgn(0) = 0, as MF defines it.
 #[inline]
 pub(crate) fn sgn(x: f64) -> f64 {
@@ -53,7 +65,7 @@ impl MagicFormula {
     #[inline]
     pub(crate) fn ky(&self, s: &Slip, gy: f64) -> f64 {
         let c = &self.c;
-        c.pky1 * self.fz0 * sin(2.0 * atan(s.fz / (c.pky2 * self.fz0))) * (1.0 - c.pky3 * gy.abs()) * c.lky
+        c.pky1 * self.fz0 * sin_2atan(s.fz / (c.pky2 * self.fz0)) * (1.0 - c.pky3 * gy.abs()) * c.lky
     }
 
     /// Fy0 at inclination `gamma` (eqs. 4.E19–4.E30).

@@ -271,3 +271,11 @@ fn from_spec_builds_both_models() {
     let default = crate::vehicle::default::default_vehicle();
     assert!(from_spec(&default.front.wheel.tyre).is_ok() && from_spec(&default.rear.wheel.tyre).is_ok());
 }
+
+#[test]
+fn docs_list_every_coefficient() {
+    let doc = include_str!("../../../../../docs/tyre.md");
+    for (key, _, _) in MfCoefficients::TABLE {
+        assert!(doc.contains(&format!("`{key}`")), "docs/tyre.md does not list {key}");
+    }
+}

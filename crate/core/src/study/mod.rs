@@ -1,11 +1,21 @@
 //! The suspension study: versioned study file, variable catalog, validation, the DOE + RM-MEDA
 //! workflow, results and the Table-3-style report.
 
+pub mod doe;
 pub mod file;
 pub mod metric_ids;
+pub mod penalty;
+pub mod problem;
+pub mod report;
+pub mod results;
+pub mod run;
+pub mod stats;
 pub mod units;
 pub mod validate;
 pub mod variables;
 
 pub use file::StudyFile;
+pub use problem::{Evaluator, StudyProblem};
+pub use results::{results_json, StudyResults};
+pub use run::{Checkpoint, Progress, StudyRun};
 pub use validate::{validate, validate_one, Study};

@@ -127,6 +127,8 @@ fn check_variable(v: &super::file::Variable, def: &VariableDef, vehicle: &Vehicl
     }
     if v.lower > v.upper {
         errs.push(OlleyError::validation(at("lower"), format!("lower bound {} {sym} is above the upper bound {} {sym}", v.lower, v.upper)));
+    } else if v.enabled && v.lower == v.upper {
+        errs.push(OlleyError::validation(at("upper"), "an enabled variable needs lower < upper (disable it to hold it fixed)"));
     }
     match def.sign {
         Sign::Positive if v.lower <= 0.0 => errs.push(OlleyError::validation(at("lower"), format!("{} must stay positive", v.id))),

@@ -1,0 +1,130 @@
+//! The report: representative designs of the Pareto set and the Table-3-style comparison
+//! against the original (rows = metrics, columns = designs, original last).
+
+use super::metric_ids::metric_unit;
+use super::results::{DesignResult, Representative, StudyResults};
+
+/// Representative designs (indices into `pareto`, which is sorted least penalty first):
+/// the best design for each objective (ties: least penalty), the least-penalty design, and the
+/// knee — the design nearest the ideal point after normalising each objective by the Pareto
+/// set's own range (a common compromise choice; Deb & Gupta's knee definitions agree with it on
+/// convex fronts). Labels: `best_<metric>`, `least_penalty`, `knee`.
+pub fn representatives_labelled(pareto: &[DesignResult], metrics: &[String]) -> Vec<Representative> {
+    if pareto.is_empty() {
+        return Vec::new();
+    }
+    let m = metrics.len();
+    let mut out = Vec::with_capacity(m + 2);
+    for (k, id) in metrics.iter().enumerate() {
+        let best = (0..pareto.len())
+            .min_by(|&a, &b| pareto[a].objectives[k].total_cmp(&pareto[b].objectives[k]).then(a.cmp(&b)))
+            .unwrap_or(0);
+        out.push(Representative { label: format!("best_{id}"), design: best });
+    }
+    out.push(Representative { label: "least_penalty".into(), design: 0 });
+    out.push(Representative { label: "knee".into(), design: knee(pareto, m) });
+    out
+}
+
+/// [`representatives_labelled`] with generic labels `best_f1` … (when ids are not at hand).
+pub fn representatives(pareto: &[DesignResult], m: usize) -> Vec<Representative> {
+    let labels: Vec<String> = (1..=m).map(|k| format!("f{k}")).collect();
+    representatives_labelled(pareto, &labels)
+}
+
+fn knee(pareto: &[DesignResult], m: usize) -> usize {
+    let lo: Vec<f64> = (0..m).map(|k| pareto.iter().map(|d| d.objectives[k]).fold(f64::INFINITY, f64::min)).collect();
+    let hi: Vec<f64> = (0..m).map(|k| pareto.iter().map(|d| d.objectives[k]).fold(f64::NEG_INFINITY, f64::max)).collect();
+    let dist = |d: &DesignResult| -> f64 {
+        (0..m)
+            .map(|k| {
+                let w = hi[k] - lo[k];
+                let t = if w > 0.0 { (d.objectives[k] - lo[k]) / w } else { 0.0 };
+                t * t
+            })
+            .sum::<f64>()
+    };
+    (0..pareto.len()).min_by(|&a, &b| dist(&pareto[a]).total_cmp(&dist(&pareto[b])).then(a.cmp(&b))).unwrap_or(0)
+}
+
+/// The Table-3 comparison.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Comparison {
+    /// Representative labels, then `original`.
+    pub columns: Vec<String>,
+    /// (metric id or `penalty`, unit, one value per column; `None` where not computed).
+    pub rows: Vec<(String, String, Vec<Option<f64>>)>,
+}
+
+/// Rows: the objectives' metrics (signed values, as Table 3), the constrained metrics, the
+/// penalty V and the ISO 2631 comfort band.
+pub fn comparison(r: &StudyResults) -> Comparison {
+    let mut designs: Vec<&DesignResult> = r.representatives.iter().map(|x| &r.pareto[x.design]).collect();
+    designs.push(&r.original);
+    let mut columns: Vec<String> = r.representatives.iter().map(|x| x.label.clone()).collect();
+    columns.push("original".into());
+    let mut ids: Vec<String> = r.study.objectives.iter().map(|o| o.metric.clone()).collect();
+    for c in &r.study.constraints {
+        if !ids.contains(&c.metric) {
+            ids.push(c.metric.clone());
+        }
+    }
+    let mut rows: Vec<(String, String, Vec<Option<f64>>)> = ids
+        .iter()
+        .map(|id| (id.clone(), metric_unit(id).to_string(), designs.iter().map(|d| d.metrics.get(id).copied()).collect()))
+        .collect();
+    rows.push(("penalty".into(), "1".into(), designs.iter().map(|d| d.penalty).collect()));
+    if !ids.iter().any(|i| i == "comfort_band") {
+        rows.push(("comfort_band".into(), metric_unit("comfort_band").into(), designs.iter().map(|d| d.metrics.get("comfort_band").copied()).collect()));
+    }
+    Comparison { columns, rows }
+}
+
+impl Comparison {
+    /// CSV: `metric,unit,<columns…>`; empty cells where a value is missing.
+    pub fn to_csv(&self) -> String {
+        let mut s = format!("metric,unit,{}\n", self.columns.join(","));
+        for (id, unit, vals) in &self.rows {
+            let cells: Vec<String> = vals.iter().map(|v| v.map_or(String::new(), |x| format!("{x}"))).collect();
+            s.push_str(&format!("{id},{unit},{}\n", cells.join(",")));
+        }
+        s
+    }
+}
+
+/// The Pareto set as CSV: index, penalty, objectives, then the variables in display units.
+pub fn pareto_csv(r: &StudyResults) -> String {
+    let head: Vec<String> = r
+        .objectives
+        .iter()
+        .cloned()
+        .chain(r.variables.iter().zip(&r.variable_units).map(|(v, u)| format!("{v} [{u}]")))
+        .collect();
+    let mut s = format!("design,penalty,{}\n", head.join(","));
+    for (i, d) in r.pareto.iter().enumerate() {
+        let cells: Vec<String> = d.objectives.iter().chain(&d.variables).map(|x| format!("{x}")).collect();
+        s.push_str(&format!("{i},{},{}\n", d.penalty.map_or(String::new(), |p| format!("{p}")), cells.join(",")));
+    }
+    s
+}
+
+/// How many Pareto designs improve on the original in every objective of the handling group
+/// and have a penalty no larger than the original's (the study's acceptance check), with the
+/// indices of the objectives checked.
+pub fn dominating_handling(r: &StudyResults) -> (usize, Vec<usize>) {
+    let handling: Vec<usize> = r
+        .study
+        .objectives
+        .iter()
+        .enumerate()
+        .filter(|(_, o)| super::metric_ids::metric_group(&o.metric) == Some(crate::metrics::MetricGroup::Handling))
+        .map(|(k, _)| k)
+        .collect();
+    let (Some(v0), false) = (r.original.penalty, r.original.objectives.is_empty()) else { return (0, handling) };
+    let n = r
+        .pareto
+        .iter()
+        .filter(|d| d.penalty.is_some_and(|p| p <= v0) && handling.iter().all(|&k| d.objectives[k] < r.original.objectives[k]))
+        .count();
+    (n, handling)
+}

@@ -1,0 +1,120 @@
+//! The results of a study run: the original design, the Pareto set, the generation statistics,
+//! the representative designs and the invalid-design tally. [`results_json`] is the one
+//! serialisation the CLI and the browser both write: same study and seed, same bytes.
+
+use super::file::StudyFile;
+use super::problem::StudyProblem;
+use super::stats::GenerationStats;
+use crate::optim::{Evaluation, Individual};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// Format tag of `results.json`.
+pub const RESULTS_FORMAT: &str = "olley-study-results/1";
+
+/// One design: variables in display units (order of [`StudyResults::variables`]), objective values
+/// (order of [`StudyResults::objectives`]), penalty V and every metric the model computed.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DesignResult {
+    pub variables: Vec<f64>,
+    pub valid: bool,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
+    pub objectives: Vec<f64>,
+    /// `None` for an invalid design.
+    pub penalty: Option<f64>,
+    pub metrics: BTreeMap<String, f64>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct InvalidCount {
+    pub reason: String,
+    pub count: usize,
+}
+
+/// A design picked for the Table-3 comparison.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Representative {
+    /// `best_<objective metric>`, `least_penalty` or `knee`.
+    pub label: String,
+    /// Index into [`StudyResults::pareto`].
+    pub design: usize,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StudyResults {
+    pub format: String,
+    pub study: StudyFile,
+    /// Ids of the enabled variables.
+    pub variables: Vec<String>,
+    /// Display units of the enabled variables.
+    pub variable_units: Vec<String>,
+    /// Objective labels: the metric id, wrapped as `|id|` when minimised as an absolute value.
+    pub objectives: Vec<String>,
+    pub original: DesignResult,
+    /// Valid rank-0 members of the final population, least penalty first.
+    pub pareto: Vec<DesignResult>,
+    pub representatives: Vec<Representative>,
+    pub generations: Vec<GenerationStats>,
+    /// Evaluations of the DOE and the generations (the original and the final re-evaluation of
+    /// the Pareto set not counted).
+    pub evaluations: usize,
+    /// Failed evaluations by reason, most frequent first.
+    pub invalid: Vec<InvalidCount>,
+}
+
+/// The deterministic `results.json` text (pretty JSON, struct order, no maps with random order;
+/// floats by serde_json's shortest round-trip formatting, identical on every platform).
+pub fn results_json(r: &StudyResults) -> String {
+    let mut s = serde_json::to_string_pretty(r).expect("results hold only finite numbers");
+    s.push('\n');
+    s
+}
+
+/// A design evaluated with every metric; `u` is its unit-box point.
+pub fn design_result(p: &StudyProblem, u: &[f64]) -> DesignResult {
+    let metrics = p.metrics(&p.design_vehicle(u));
+    let e = p.score(&metrics);
+    from_parts(p.user_values(u), &e, metrics.unwrap_or_default())
+}
+
+/// The original vehicle, evaluated with every metric.
+pub fn original_result(p: &StudyProblem) -> DesignResult {
+    let metrics = p.metrics(&p.study.vehicle);
+    let e = p.score(&metrics);
+    let variables = p.study.variables.iter().map(|v| super::units::tidy(v.def.unit.to_user(v.reference))).collect();
+    from_parts(variables, &e, metrics.unwrap_or_default())
+}
+
+fn from_parts(variables: Vec<f64>, e: &Evaluation, metrics: BTreeMap<String, f64>) -> DesignResult {
+    DesignResult {
+        variables,
+        valid: e.is_valid(),
+        reason: e.invalid.clone(),
+        objectives: if e.is_valid() { e.objectives.clone() } else { Vec::new() },
+        penalty: e.is_valid().then_some(e.penalty),
+        metrics: if e.is_valid() { metrics } else { BTreeMap::new() },
+    }
+}
+
+/// The Pareto set of a final population: valid rank-0 members, least penalty first (ties keep
+/// population order), each re-evaluated for all metrics.
+pub fn pareto_set(p: &StudyProblem, population: &[Individual]) -> Vec<DesignResult> {
+    let mut members: Vec<&Individual> = population.iter().filter(|i| i.rank == 0 && i.evaluation.is_valid()).collect();
+    members.sort_by(|a, b| a.evaluation.penalty.total_cmp(&b.evaluation.penalty));
+    let xs: Vec<&[f64]> = members.iter().map(|i| i.x.as_slice()).collect();
+    use rayon::prelude::*;
+    xs.par_iter().map(|u| design_result(p, u)).collect()
+}
+
+/// Invalid-design counts, most frequent first, then by reason.
+pub fn invalid_table(counts: &BTreeMap<String, usize>) -> Vec<InvalidCount> {
+    let mut v: Vec<InvalidCount> = counts.iter().map(|(r, &c)| InvalidCount { reason: r.clone(), count: c }).collect();
+    v.sort_by(|a, b| b.count.cmp(&a.count).then(a.reason.cmp(&b.reason)));
+    v
+}
+
+/// Objective labels for a study.
+pub fn objective_labels(p: &StudyProblem) -> Vec<String> {
+    p.study.objectives.iter().map(|o| if o.absolute { format!("|{}|", o.metric) } else { o.metric.clone() }).collect()
+}

@@ -1,0 +1,262 @@
+//! The study workflow as a step-wise state machine (the browser worker drives it generation by
+//! generation; the CLI stops it between generations on Ctrl-C):
+//!
+//! 1. evaluate the original design;
+//! 2. the DOE over the enabled variables, in chunks of one population;
+//! 3. the initial population preselected from the DOE (non-dominated rank, then least penalty —
+//!    the optimizer's own selection) and one optimizer generation per step, with statistics;
+//! 4. the result: Pareto set re-evaluated for all metrics, representative designs.
+//!
+//! [`StudyRun::checkpoint`] serialises the whole state after any step; [`StudyRun::resume`]
+//! continues it and ends with exactly the results of an uninterrupted run (tested).
+
+use super::doe;
+use super::file::{ConstraintHandling as FileCH, Optimizer as FileOpt, StudyFile};
+use super::problem::{Evaluator, StudyProblem};
+use super::report::representatives_labelled;
+use super::results::{self, StudyResults, RESULTS_FORMAT};
+use super::stats::{non_dominated, GenerationStats, HvFrame};
+use super::validate::validate;
+use crate::optim::rm_meda::RmMedaConfig;
+use crate::optim::{evaluate_batch, Algorithm, ConstraintHandling, Evaluation, Optimizer, OptimizerConfig, Problem};
+use crate::{OlleyError, Result};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// Checkpoint format tag.
+pub const CHECKPOINT_FORMAT: &str = "olley-study-checkpoint/1";
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Phase {
+    Original,
+    Doe,
+    Generations,
+    Finalise,
+    Done,
+}
+
+/// The whole state of a run: serialise it, store it, resume it.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Checkpoint {
+    pub format: String,
+    pub study: StudyFile,
+    pub phase: Phase,
+    original: Option<results::DesignResult>,
+    /// DOE points and evaluations so far (emptied once the optimizer is initialised).
+    doe_x: Vec<Vec<f64>>,
+    doe_evals: Vec<Evaluation>,
+    optimizer: Option<Optimizer>,
+    frame: Option<HvFrame>,
+    stats: Vec<GenerationStats>,
+    invalid: BTreeMap<String, usize>,
+    results: Option<StudyResults>,
+}
+
+/// What one step did, for progress bars.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Progress {
+    pub phase: Phase,
+    /// Generations completed.
+    pub generation: usize,
+    pub generations: usize,
+    /// Evaluations done and planned (DOE + generations × population), for ETAs.
+    pub evaluations: usize,
+    pub planned_evaluations: usize,
+    pub best_penalty: Option<f64>,
+    pub hypervolume: Option<f64>,
+    pub non_dominated: usize,
+}
+
+pub struct StudyRun {
+    problem: StudyProblem,
+    state: Checkpoint,
+}
+
+impl StudyRun {
+    /// A new run of a study file with the given vehicle model. Validation errors: all of them.
+    pub fn new(file: StudyFile, evaluator: Evaluator) -> std::result::Result<Self, Vec<OlleyError>> {
+        let study = validate(&file)?;
+        let state = Checkpoint {
+            format: CHECKPOINT_FORMAT.into(),
+            study: file,
+            phase: Phase::Original,
+            original: None,
+            doe_x: Vec::new(),
+            doe_evals: Vec::new(),
+            optimizer: None,
+            frame: None,
+            stats: Vec::new(),
+            invalid: BTreeMap::new(),
+            results: None,
+        };
+        Ok(Self { problem: StudyProblem::new(study, evaluator), state })
+    }
+
+    /// Continues a checkpointed run.
+    pub fn resume(checkpoint: Checkpoint, evaluator: Evaluator) -> Result<Self> {
+        if checkpoint.format != CHECKPOINT_FORMAT {
+            return Err(OlleyError::validation("format", format!("not a study checkpoint ({})", checkpoint.format)));
+        }
+        let study = validate(&checkpoint.study).map_err(|mut e| e.swap_remove(0))?;
+        let problem = StudyProblem::new(study, evaluator);
+        problem.set_invalid_counts(checkpoint.invalid.clone());
+        Ok(Self { problem, state: checkpoint })
+    }
+
+    /// The serialisable state after the last completed step.
+    pub fn checkpoint(&self) -> Checkpoint {
+        let mut c = self.state.clone();
+        c.invalid = self.problem.invalid_counts();
+        c
+    }
+
+    pub fn is_done(&self) -> bool {
+        self.state.phase == Phase::Done
+    }
+
+    pub fn results(&self) -> Option<&StudyResults> {
+        self.state.results.as_ref()
+    }
+
+    pub fn stats(&self) -> &[GenerationStats] {
+        &self.state.stats
+    }
+
+    pub fn problem(&self) -> &StudyProblem {
+        &self.problem
+    }
+
+    /// One unit of work: the original, one DOE chunk, one generation, or the final result.
+    pub fn step(&mut self) -> Result<Progress> {
+        match self.state.phase {
+            Phase::Original => {
+                self.state.original = Some(results::original_result(&self.problem));
+                self.state.phase = Phase::Doe;
+            }
+            Phase::Doe => self.doe_chunk()?,
+            Phase::Generations => {
+                let opt = self.state.optimizer.as_mut().ok_or_else(|| OlleyError::invalid_argument("checkpoint has no optimizer"))?;
+                let r = opt.step(&self.problem)?;
+                self.push_stats(r);
+                if self.generation() >= self.state.study.algorithm.generations {
+                    self.state.phase = Phase::Finalise;
+                }
+            }
+            Phase::Finalise => self.finalise()?,
+            Phase::Done => {}
+        }
+        Ok(self.progress())
+    }
+
+    /// Steps until done, calling `on_step` after each; `on_step` returning false stops early
+    /// (between steps, so the run can be checkpointed and resumed).
+    pub fn run_to_end(&mut self, mut on_step: impl FnMut(&Self, &Progress) -> bool) -> Result<()> {
+        while !self.is_done() {
+            let p = self.step()?;
+            if !on_step(self, &p) {
+                break;
+            }
+        }
+        Ok(())
+    }
+
+    fn generation(&self) -> usize {
+        self.state.optimizer.as_ref().map_or(0, |o| o.generation())
+    }
+
+    fn doe_chunk(&mut self) -> Result<()> {
+        let a = &self.state.study.algorithm;
+        let (n, chunk, seed) = (a.doe_size, a.population, a.seed);
+        let all = doe::points(n, self.problem.n_var(), seed);
+        let start = self.state.doe_x.len();
+        let batch: Vec<Vec<f64>> = all[start..(start + chunk).min(n)].to_vec();
+        let evals = evaluate_batch(&self.problem, &batch);
+        self.state.doe_x.extend(batch);
+        self.state.doe_evals.extend(evals);
+        if self.state.doe_x.len() >= n {
+            self.start_optimizer()?;
+        }
+        Ok(())
+    }
+
+    fn start_optimizer(&mut self) -> Result<()> {
+        let a = self.state.study.algorithm.clone();
+        let valid: Vec<&[f64]> = self.state.doe_evals.iter().filter(|e| e.is_valid()).map(|e| e.objectives.as_slice()).collect();
+        if valid.is_empty() {
+            return Err(OlleyError::invalid_design(format!("none of the {} DOE designs could be evaluated", a.doe_size)));
+        }
+        let front: Vec<&[f64]> = non_dominated(&valid).into_iter().map(|i| valid[i]).collect();
+        self.state.frame = Some(HvFrame::of(&front));
+        let algorithm = match a.optimizer {
+            FileOpt::RmMeda => Algorithm::RmMeda(RmMedaConfig { clusters: a.clusters, ..RmMedaConfig::default() }),
+            FileOpt::Nsga2 => OptimizerConfig::nsga2(a.population, a.seed).algorithm,
+        };
+        let constraints = match a.constraint_handling {
+            FileCH::Penalty => ConstraintHandling::Penalty,
+            FileCH::FeasibilityFirst => ConstraintHandling::FeasibilityFirst,
+        };
+        let mut opt = Optimizer::new(OptimizerConfig { algorithm, population: a.population, constraints, seed: a.seed })?;
+        let x = std::mem::take(&mut self.state.doe_x);
+        let e = std::mem::take(&mut self.state.doe_evals);
+        let r = opt.initialise_evaluated(&self.problem, x, e)?;
+        self.state.optimizer = Some(opt);
+        self.push_stats(r);
+        self.state.phase = if a.generations == 0 { Phase::Finalise } else { Phase::Generations };
+        Ok(())
+    }
+
+    fn push_stats(&mut self, r: crate::optim::GenerationReport) {
+        let (Some(opt), Some(frame)) = (&self.state.optimizer, &self.state.frame) else { return };
+        let s = GenerationStats::new(&r, opt.population(), frame, self.state.study.algorithm.seed);
+        self.state.stats.push(s);
+    }
+
+    fn finalise(&mut self) -> Result<()> {
+        let opt = self.state.optimizer.as_ref().ok_or_else(|| OlleyError::invalid_argument("checkpoint has no optimizer"))?;
+        let p = &self.problem;
+        let pareto = results::pareto_set(p, opt.population());
+        let ids: Vec<String> = p.study.objectives.iter().map(|o| o.metric.clone()).collect();
+        let reps = representatives_labelled(&pareto, &ids);
+        let invalid = results::invalid_table(&p.invalid_counts());
+        self.state.results = Some(StudyResults {
+            format: RESULTS_FORMAT.into(),
+            study: self.state.study.clone(),
+            variables: p.study.variables.iter().map(|v| v.def.id.clone()).collect(),
+            variable_units: p.study.variables.iter().map(|v| v.def.unit.symbol().to_string()).collect(),
+            objectives: results::objective_labels(p),
+            original: self.state.original.clone().unwrap_or_else(|| results::original_result(p)),
+            pareto,
+            representatives: reps,
+            generations: self.state.stats.clone(),
+            evaluations: opt.evaluations(),
+            invalid,
+        });
+        self.state.phase = Phase::Done;
+        Ok(())
+    }
+
+    /// Progress after the last step.
+    pub fn progress(&self) -> Progress {
+        let a = &self.state.study.algorithm;
+        let last = self.state.stats.last();
+        let evaluations = match &self.state.optimizer {
+            Some(o) => o.evaluations(),
+            None => self.state.doe_x.len(),
+        };
+        Progress {
+            phase: self.state.phase,
+            generation: self.generation(),
+            generations: a.generations,
+            evaluations,
+            planned_evaluations: a.doe_size + a.generations * a.population,
+            best_penalty: last.and_then(|s| s.best_penalty),
+            hypervolume: last.map(|s| s.hypervolume),
+            non_dominated: last.map_or(0, |s| s.non_dominated),
+        }
+    }
+}
+
+#[cfg(test)]
+#[path = "run_tests.rs"]
+mod tests;

@@ -1,9 +1,22 @@
 //! `olley study init | run | resume` (issue: the suspension study).
+//!
+//! `run` and `resume` write into DIR: `study.json` (the study echoed), `checkpoint.json` (after
+//! every step, atomically), and when done `results.json`, `pareto.csv`, `comparison.csv`, the SVG
+//! figures, and `timing.json` (wall-clock; kept out of results.json so results stay
+//! byte-identical across runs and machines). Ctrl-C finishes the current step (at most one
+//! generation), writes the checkpoint and exits with code 130.
 
-use super::{input_error, CliResult};
+use super::{input_error, CliError, CliResult};
 use clap::{Args, Subcommand};
-use olley_core::study::StudyFile;
-use std::path::PathBuf;
+use indicatif::{ProgressBar, ProgressStyle};
+use olley_core::study::model::model_evaluator;
+use olley_core::study::run::Phase;
+use olley_core::study::{report, results_json, validate, Checkpoint, Progress, StudyFile, StudyRun};
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::Instant;
 
 #[derive(Args)]
 pub struct StudyArgs {
@@ -36,6 +49,168 @@ pub fn run(args: StudyArgs) -> CliResult {
             println!("{}", s.to_json());
             Ok(())
         }
-        StudyCommand::Run { .. } | StudyCommand::Resume { .. } => Err(input_error("study run/resume: not implemented yet")),
+        StudyCommand::Run { file, out } => {
+            let text = read(&file)?;
+            let study = StudyFile::from_json(&text).map_err(|e| input_error(format!("{}: {e}", file.display())))?;
+            let run = new_run(study.clone()).map_err(|e| input_error(format!("{}: {e}", file.display())))?;
+            std::fs::create_dir_all(&out).map_err(|e| io(&out, e))?;
+            write(&out.join("study.json"), &study.to_json())?;
+            drive(run, &out)
+        }
+        StudyCommand::Resume { dir } => {
+            let path = dir.join("checkpoint.json");
+            let c: Checkpoint = serde_json::from_str(&read(&path)?)
+                .map_err(|e| input_error(format!("{}: not a study checkpoint: {e}", path.display())))?;
+            let s = validate::validate_one(&c.study)?;
+            let run = StudyRun::resume(c, model_evaluator(&s))?;
+            drive(run, &dir)
+        }
     }
+}
+
+fn new_run(study: StudyFile) -> Result<StudyRun, olley_core::OlleyError> {
+    let s = validate::validate_one(&study)?;
+    let evaluator = model_evaluator(&s);
+    StudyRun::new(study, evaluator).map_err(|mut e| e.swap_remove(0))
+}
+
+/// Steps the run to the end (or to Ctrl-C), checkpointing after every step.
+fn drive(mut run: StudyRun, dir: &Path) -> CliResult {
+    let stop = Arc::new(AtomicBool::new(false));
+    let flag = stop.clone();
+    // A second handler cannot be installed in one process; failing to install only loses Ctrl-C.
+    let _ = ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst));
+    let mut view = View::new(&run.progress());
+    let started = Instant::now();
+    let evals0 = run.progress().evaluations;
+    while !run.is_done() {
+        let p = run.step()?;
+        write_atomic(&dir.join("checkpoint.json"), &serde_json::to_string(&run.checkpoint()).map_err(|e| input_error(e.to_string()))?)?;
+        view.update(&p, started, evals0);
+        if stop.load(Ordering::SeqCst) && !run.is_done() {
+            view.finish();
+            eprintln!(
+                "olley: interrupted after generation {}/{}; checkpoint written; continue with `olley study resume {}`",
+                p.generation,
+                p.generations,
+                dir.display()
+            );
+            std::process::exit(130);
+        }
+    }
+    view.finish();
+    let secs = started.elapsed().as_secs_f64();
+    let evals = run.progress().evaluations - evals0;
+    write_outputs(&run, dir)?;
+    let timing = serde_json::json!({
+        "wall_seconds": secs,
+        "evaluations": evals,
+        "evaluations_per_second": if secs > 0.0 { evals as f64 / secs } else { 0.0 },
+        "ms_per_evaluation_wall": if evals > 0 { 1e3 * secs / evals as f64 } else { 0.0 },
+        "threads": rayon_threads(),
+    });
+    write(&dir.join("timing.json"), &format!("{}\n", serde_json::to_string_pretty(&timing).unwrap_or_default()))?;
+    let r = run.results().ok_or_else(|| input_error("run finished without results"))?;
+    let (better, _) = report::dominating_handling(r);
+    eprintln!(
+        "olley: done: {} Pareto designs, {better} better than the original in every handling objective at no more penalty; {evals} evaluations in {secs:.1} s; results in {}",
+        r.pareto.len(),
+        dir.display()
+    );
+    Ok(())
+}
+
+/// Worker threads: RAYON_NUM_THREADS when set (rayon honours it), else the available cores.
+fn rayon_threads() -> usize {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    std::env::var("RAYON_NUM_THREADS").ok().and_then(|s| s.parse().ok()).filter(|&n| n > 0).unwrap_or(cores)
+}
+
+fn write_outputs(run: &StudyRun, dir: &Path) -> CliResult {
+    let r = run.results().ok_or_else(|| input_error("run finished without results"))?;
+    write(&dir.join("results.json"), &results_json(r))?;
+    write(&dir.join("pareto.csv"), &report::pareto_csv(r))?;
+    write(&dir.join("comparison.csv"), &report::comparison(r).to_csv())?;
+    for (name, svg) in olley_core::study::figures::figures(run)? {
+        write(&dir.join(name), &svg)?;
+    }
+    Ok(())
+}
+
+/// A progress bar on a terminal, plain lines otherwise.
+enum View {
+    Bar(ProgressBar),
+    Lines,
+}
+
+impl View {
+    fn new(p: &Progress) -> Self {
+        if !std::io::stderr().is_terminal() {
+            return View::Lines;
+        }
+        let bar = ProgressBar::new(p.planned_evaluations as u64);
+        let style = ProgressStyle::with_template("{bar:30} {pos}/{len} evals  ETA {eta}  {msg}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar());
+        bar.set_style(style);
+        bar.set_position(p.evaluations as u64);
+        View::Bar(bar)
+    }
+
+    fn update(&mut self, p: &Progress, started: Instant, evals0: usize) {
+        let secs = started.elapsed().as_secs_f64();
+        let rate = if secs > 0.0 { (p.evaluations - evals0) as f64 / secs } else { 0.0 };
+        let fmt = |v: Option<f64>| v.map_or("-".to_string(), |x| format!("{x:.4}"));
+        let msg = format!(
+            "{} {}/{}  {rate:.0} evals/s  best penalty {}  hv {}",
+            phase_name(p.phase),
+            p.generation,
+            p.generations,
+            fmt(p.best_penalty),
+            fmt(p.hypervolume)
+        );
+        match self {
+            View::Bar(b) => {
+                b.set_position(p.evaluations as u64);
+                b.set_message(msg);
+            }
+            View::Lines => {
+                if matches!(p.phase, Phase::Generations | Phase::Finalise | Phase::Done) {
+                    eprintln!("{msg}  ({} evals)", p.evaluations);
+                }
+            }
+        }
+    }
+
+    fn finish(&self) {
+        if let View::Bar(b) = self {
+            b.finish();
+        }
+    }
+}
+
+fn phase_name(p: Phase) -> &'static str {
+    match p {
+        Phase::Original => "original",
+        Phase::Doe => "doe",
+        Phase::Generations | Phase::Finalise | Phase::Done => "generation",
+    }
+}
+
+fn read(path: &Path) -> Result<String, CliError> {
+    std::fs::read_to_string(path).map_err(|e| io(path, e))
+}
+
+fn write(path: &Path, text: &str) -> CliResult {
+    std::fs::write(path, text).map_err(|e| io(path, e))
+}
+
+/// Write-then-rename, so an interruption never leaves a half-written checkpoint.
+fn write_atomic(path: &Path, text: &str) -> CliResult {
+    let tmp = path.with_extension("json.tmp");
+    write(&tmp, text)?;
+    std::fs::rename(&tmp, path).map_err(|e| io(path, e))
+}
+
+fn io(path: &Path, e: std::io::Error) -> CliError {
+    CliError::Io(format!("{}: {e}", path.display()))
 }

@@ -2,8 +2,10 @@
 //! workflow, results and the Table-3-style report.
 
 pub mod doe;
+pub mod figures;
 pub mod file;
 pub mod metric_ids;
+pub mod model;
 pub mod penalty;
 pub mod problem;
 pub mod report;
@@ -13,6 +15,7 @@ pub mod stats;
 pub mod units;
 pub mod validate;
 pub mod variables;
+pub mod verify;
 
 pub use file::StudyFile;
 pub use problem::{Evaluator, StudyProblem};

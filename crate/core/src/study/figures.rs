@@ -1,0 +1,45 @@
+//! The report's SVG figures: the Pareto scatter matrix with the original marked (paper Fig. 5)
+//! and the convergence history; the manoeuvre comparisons (Figs. 6–7) are in [`super::verify`].
+
+use super::results::StudyResults;
+use super::run::StudyRun;
+use crate::plot::{panels, scatter_matrix, Panel, Series};
+use crate::Result;
+
+/// All figures of a finished run as (file name, SVG text).
+pub fn figures(run: &StudyRun) -> Result<Vec<(String, String)>> {
+    let Some(r) = run.results() else { return Ok(Vec::new()) };
+    let mut out = vec![("pareto_matrix.svg".to_string(), pareto_matrix(r)?), ("convergence.svg".to_string(), convergence(r)?)];
+    out.extend(super::verify::figures(run.problem(), r)?);
+    Ok(out)
+}
+
+/// The Pareto set's objectives pairwise, the original as a red cross.
+pub fn pareto_matrix(r: &StudyResults) -> Result<String> {
+    let designs: Vec<Vec<f64>> = r.pareto.iter().map(|d| d.objectives.clone()).collect();
+    let original = (!r.original.objectives.is_empty()).then_some(r.original.objectives.as_slice());
+    scatter_matrix(&r.objectives, &designs, original)
+}
+
+/// Hypervolume and penalty over the generations.
+pub fn convergence(r: &StudyResults) -> Result<String> {
+    let g = |f: &dyn Fn(&super::stats::GenerationStats) -> Option<f64>| -> Vec<(f64, f64)> {
+        r.generations.iter().filter_map(|s| f(s).map(|v| (s.generation as f64, v))).collect()
+    };
+    let hv = Panel {
+        title: "Hypervolume of the normalised front".into(),
+        x_label: "generation".into(),
+        y_label: "hypervolume".into(),
+        series: vec![Series { label: "hypervolume".into(), points: g(&|s| Some(s.hypervolume)) }],
+    };
+    let pen = Panel {
+        title: "Penalty V (eq. 19)".into(),
+        x_label: "generation".into(),
+        y_label: "V".into(),
+        series: vec![
+            Series { label: "best".into(), points: g(&|s| s.best_penalty) },
+            Series { label: "median".into(), points: g(&|s| s.median_penalty) },
+        ],
+    };
+    panels("Convergence", &[hv, pen], 2)
+}

@@ -25,3 +25,90 @@ fn shipped_examples_are_what_init_prints() {
     let quick = std::fs::read_to_string(repo_file("static/examples/quick-study.json")).unwrap();
     assert_eq!(init(&["--quick"]), quick, "regenerate with `olley study init --quick > static/examples/quick-study.json`");
 }
+
+/// The default study cut down to run in about a second with the real model.
+fn reduced_study(dir: &std::path::Path) -> PathBuf {
+    let mut s: serde_json::Value = serde_json::from_str(&init(&["--quick"])).unwrap();
+    s["algorithm"]["doe_size"] = 16.into();
+    s["algorithm"]["population"] = 8.into();
+    s["algorithm"]["generations"] = 2.into();
+    s["algorithm"]["clusters"] = 2.into();
+    let path = dir.join("study.json");
+    std::fs::create_dir_all(dir).unwrap();
+    std::fs::write(&path, serde_json::to_string_pretty(&s).unwrap()).unwrap();
+    path
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("olley-study-test-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn run_study(file: &std::path::Path, out: &std::path::Path, threads: &str, extra: &[&str]) -> std::process::Output {
+    olley()
+        .env("RAYON_NUM_THREADS", threads)
+        .args(["study", "run"])
+        .arg(file)
+        .arg("--out")
+        .arg(out)
+        .args(extra)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn run_writes_every_output_and_is_byte_identical_across_runs_threads_and_interruption() {
+    let base = tmp("run");
+    let file = reduced_study(&base);
+    let a = base.join("a");
+    let out = run_study(&file, &a, "2", &[]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    for f in ["results.json", "pareto.csv", "comparison.csv", "pareto_matrix.svg", "convergence.svg", "checkpoint.json", "timing.json", "study.json"] {
+        assert!(a.join(f).exists(), "{f} missing");
+    }
+    let results = std::fs::read_to_string(a.join("results.json")).unwrap();
+    let r: serde_json::Value = serde_json::from_str(&results).unwrap();
+    assert!(!r["pareto"].as_array().unwrap().is_empty());
+    assert!(!results.contains("per_second"), "wall-clock must stay out of results.json");
+    let csv = std::fs::read_to_string(a.join("comparison.csv")).unwrap();
+    assert!(csv.starts_with("metric,unit,") && csv.lines().next().unwrap().ends_with(",original"));
+    assert!(csv.lines().any(|l| l.starts_with("yaw_damping_ratio,")));
+
+    // One thread instead of two: the same bytes.
+    let b = base.join("b");
+    assert!(run_study(&file, &b, "1", &[]).status.success());
+    assert_eq!(std::fs::read_to_string(b.join("results.json")).unwrap(), results);
+
+    // Interrupted (as by Ctrl-C) after the first generation, then resumed: the same bytes.
+    let c = base.join("c");
+    let stopped = run_study(&file, &c, "2", &["--stop-after-steps", "4"]);
+    assert_eq!(stopped.status.code(), Some(130), "{}", String::from_utf8_lossy(&stopped.stderr));
+    assert!(String::from_utf8_lossy(&stopped.stderr).contains("olley study resume"));
+    assert!(!c.join("results.json").exists());
+    let resumed = olley().args(["study", "resume"]).arg(&c).output().unwrap();
+    assert!(resumed.status.success(), "{}", String::from_utf8_lossy(&resumed.stderr));
+    assert_eq!(std::fs::read_to_string(c.join("results.json")).unwrap(), results);
+    let _ = std::fs::remove_dir_all(&base);
+}
+
+#[test]
+fn bad_study_files_fail_with_the_field_path_and_exit_2() {
+    let base = tmp("bad");
+    let file = reduced_study(&base);
+    let mut s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+    s["variables"][17]["lower"] = 1e6.into();
+    std::fs::write(&file, s.to_string()).unwrap();
+    let out = run_study(&file, &base.join("o"), "1", &[]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("variables[17].lower") && err.lines().count() == 1, "{err}");
+    s["algorithm"]["colour"] = "red".into();
+    std::fs::write(&file, s.to_string()).unwrap();
+    let out = run_study(&file, &base.join("o"), "1", &[]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("algorithm.colour"));
+    let none = olley().args(["study", "resume"]).arg(base.join("nowhere")).output().unwrap();
+    assert_eq!(none.status.code(), Some(1));
+    let _ = std::fs::remove_dir_all(&base);
+}

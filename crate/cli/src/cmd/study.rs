@@ -37,6 +37,9 @@ enum StudyCommand {
         file: PathBuf,
         #[arg(long)]
         out: PathBuf,
+        /// Testing aid: behave as if Ctrl-C came during step N (checkpoint, exit 130).
+        #[arg(long, hide = true)]
+        stop_after_steps: Option<usize>,
     },
     /// Resume an interrupted run from its last completed generation.
     Resume { dir: PathBuf },
@@ -49,13 +52,13 @@ pub fn run(args: StudyArgs) -> CliResult {
             println!("{}", s.to_json());
             Ok(())
         }
-        StudyCommand::Run { file, out } => {
+        StudyCommand::Run { file, out, stop_after_steps } => {
             let text = read(&file)?;
             let study = StudyFile::from_json(&text).map_err(|e| input_error(format!("{}: {e}", file.display())))?;
             let run = new_run(study.clone()).map_err(|e| input_error(format!("{}: {e}", file.display())))?;
             std::fs::create_dir_all(&out).map_err(|e| io(&out, e))?;
             write(&out.join("study.json"), &study.to_json())?;
-            drive(run, &out)
+            drive(run, &out, stop_after_steps)
         }
         StudyCommand::Resume { dir } => {
             let path = dir.join("checkpoint.json");
@@ -63,7 +66,7 @@ pub fn run(args: StudyArgs) -> CliResult {
                 .map_err(|e| input_error(format!("{}: not a study checkpoint: {e}", path.display())))?;
             let s = validate::validate_one(&c.study)?;
             let run = StudyRun::resume(c, model_evaluator(&s))?;
-            drive(run, &dir)
+            drive(run, &dir, None)
         }
     }
 }
@@ -75,7 +78,7 @@ fn new_run(study: StudyFile) -> Result<StudyRun, olley_core::OlleyError> {
 }
 
 /// Steps the run to the end (or to Ctrl-C), checkpointing after every step.
-fn drive(mut run: StudyRun, dir: &Path) -> CliResult {
+fn drive(mut run: StudyRun, dir: &Path, stop_after_steps: Option<usize>) -> CliResult {
     let stop = Arc::new(AtomicBool::new(false));
     let flag = stop.clone();
     // A second handler cannot be installed in one process; failing to install only loses Ctrl-C.
@@ -83,8 +86,13 @@ fn drive(mut run: StudyRun, dir: &Path) -> CliResult {
     let mut view = View::new(&run.progress());
     let started = Instant::now();
     let evals0 = run.progress().evaluations;
+    let mut steps = 0;
     while !run.is_done() {
         let p = run.step()?;
+        steps += 1;
+        if stop_after_steps == Some(steps) {
+            stop.store(true, Ordering::SeqCst);
+        }
         write_atomic(&dir.join("checkpoint.json"), &serde_json::to_string(&run.checkpoint()).map_err(|e| input_error(e.to_string()))?)?;
         view.update(&p, started, evals0);
         if stop.load(Ordering::SeqCst) && !run.is_done() {

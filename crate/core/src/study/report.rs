@@ -71,11 +71,11 @@ pub fn comparison(r: &StudyResults) -> Comparison {
     }
     let mut rows: Vec<(String, String, Vec<Option<f64>>)> = ids
         .iter()
-        .map(|id| (id.clone(), metric_unit(id).to_string(), designs.iter().map(|d| d.metrics.get(id).copied()).collect()))
+        .map(|id| (id.clone(), metric_unit(id), designs.iter().map(|d| d.metrics.get(id).copied()).collect()))
         .collect();
     rows.push(("penalty".into(), "1".into(), designs.iter().map(|d| d.penalty).collect()));
     if !ids.iter().any(|i| i == "comfort_band") {
-        rows.push(("comfort_band".into(), metric_unit("comfort_band").into(), designs.iter().map(|d| d.metrics.get("comfort_band").copied()).collect()));
+        rows.push(("comfort_band".into(), metric_unit("comfort_band"), designs.iter().map(|d| d.metrics.get("comfort_band").copied()).collect()));
     }
     Comparison { columns, rows }
 }

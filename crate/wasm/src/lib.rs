@@ -36,3 +36,8 @@ pub fn default_vehicle() -> Result<JsValue, JsError> {
 pub fn parallel_check(points: usize, steps: usize) -> Vec<f64> {
     olley_core::parallel::check_batch(points, steps)
 }
+
+// App-facing functions (issue 8): charts and the study/explore translation.
+pub mod app;
+pub mod chart;
+pub mod study;

@@ -80,6 +80,49 @@ pub fn modes(a: ModesArgs) -> CliResult {
     Ok(())
 }
 
-pub fn maneuver(_a: ManeuverArgs) -> CliResult {
-    Err(input_error("maneuver: not implemented yet"))
+pub fn maneuver(a: ManeuverArgs) -> CliResult {
+    use olley_core::manoeuvre::{constant_radius::constant_radius, lane_change::double_lane_change, road_run::road_run, steer::{steer_test, SteerTest}};
+    use olley_core::vehicle::Vehicle;
+    let spec = load_vehicle(a.vehicle.as_deref())?;
+    let veh = Vehicle::from_spec(&spec)?;
+    let default_kmh = match a.name.as_str() {
+        "road" | "pulse-steer" | "step-steer" => 80.0,
+        "double-lane-change" => 100.0,
+        "constant-radius" => 0.0,
+        other => return Err(input_error(format!("unknown manoeuvre '{other}' (expected road, pulse-steer, step-steer, double-lane-change or constant-radius)"))),
+    };
+    let kmh = a.speed.unwrap_or(default_kmh);
+    let hist = match a.name.as_str() {
+        "road" => {
+            let road = olley_core::metrics::RoadSpec::default();
+            let two = road.two_track(0.5 * (veh.tracks.0 + veh.tracks.1))?;
+            road_run(&veh, &two, (road.band[0], road.band[1]), speed_ms(kmh)?, 20.0, 1e-3, 5, 1)?
+        }
+        "pulse-steer" | "step-steer" => {
+            let cfg = SteerTest { speed: speed_ms(kmh)?, ..SteerTest::default() };
+            steer_test(&veh, &cfg, a.name == "pulse-steer")?
+        }
+        "double-lane-change" => {
+            let r = double_lane_change(&veh, speed_ms(kmh)?, spec.body.width, 1e-3)?;
+            eprintln!("olley: double lane change {}", if r.in_course { "stayed inside the course" } else { "LEFT the course" });
+            r.history
+        }
+        _ => {
+            if a.speed.is_some() {
+                return Err(input_error("constant-radius raises the speed itself; --speed is not used"));
+            }
+            let r = constant_radius(&veh, 40.0, 8.0)?;
+            eprintln!(
+                "olley: understeer gradient {:.2} deg/g, roll gradient {:.2} deg/g",
+                r.understeer_gradient_deg_per_g, r.roll_gradient_deg_per_g
+            );
+            r.history
+        }
+    };
+    let csv = hist.to_csv();
+    match a.out {
+        Some(p) => std::fs::write(&p, csv).map_err(|e| super::CliError::Io(format!("cannot write {}: {e}", p.display())))?,
+        None => print!("{csv}"),
+    }
+    Ok(())
 }

@@ -93,7 +93,7 @@ fn linearise_undamped(veh: &Vehicle, speed: f64) -> Result<LinearModel> {
     let x0 = veh.running_equilibrium(speed)?;
     let u0 = [0.0; input::NU];
     let inp0 = to_inputs(speed, &u0);
-    let (dx0, frame0) = eval(veh, &x0, &inp0)?;
+    let (_, frame0) = eval(veh, &x0, &inp0)?;
     let mut a0 = DMatrix::zeros(n, n);
     let mut c0 = DMatrix::zeros(NY, n);
     for (col, &s) in states.iter().enumerate() {
@@ -103,7 +103,7 @@ fn linearise_undamped(veh: &Vehicle, speed: f64) -> Result<LinearModel> {
         xm[s] -= h;
         let (dp, fp) = eval(veh, &xp, &inp0)?;
         let (dm, fm) = eval(veh, &xm, &inp0)?;
-        let (yp, ym) = (veh.observe(&xp, &dp, &fp), veh.observe(&xm, &dm, &fm));
+        let (yp, ym) = (veh.observe(&xp, &fp), veh.observe(&xm, &fm));
         for (row, &r) in states.iter().enumerate() {
             a0[(row, col)] = (dp[r] - dm[r]) / (2.0 * h);
         }
@@ -121,7 +121,7 @@ fn linearise_undamped(veh: &Vehicle, speed: f64) -> Result<LinearModel> {
         let (ip, im) = (to_inputs(speed, &up), to_inputs(speed, &um));
         let (dp, fp) = eval(veh, &x0, &ip)?;
         let (dm, fm) = eval(veh, &x0, &im)?;
-        let (yp, ym) = (veh.observe(&x0, &dp, &fp), veh.observe(&x0, &dm, &fm));
+        let (yp, ym) = (veh.observe(&x0, &fp), veh.observe(&x0, &fm));
         for (row, &r) in states.iter().enumerate() {
             b[(row, col)] = (dp[r] - dm[r]) / (2.0 * h);
         }
@@ -129,7 +129,7 @@ fn linearise_undamped(veh: &Vehicle, speed: f64) -> Result<LinearModel> {
             d[(k, col)] = (yp[k] - ym[k]) / (2.0 * h);
         }
     }
-    // ∂y/∂ẋ: y depends on ẋ through the generalised accelerations in the frame and ψ̇.
+    // ∂y/∂ẋ: y depends on ẋ only through the generalised accelerations in the frame.
     let mut gd = DMatrix::zeros(NY, n);
     let accel_state = |g: usize| if g < 6 { ix::VEL + g } else { ix::TRAVEL_RATE + g - 6 };
     for g in 0..10 {
@@ -138,7 +138,7 @@ fn linearise_undamped(veh: &Vehicle, speed: f64) -> Result<LinearModel> {
         let (mut fp, mut fm) = (frame0, frame0);
         fp.accel[g] += 1.0;
         fm.accel[g] -= 1.0;
-        let (yp, ym) = (veh.observe(&x0, &dx0, &fp), veh.observe(&x0, &dx0, &fm));
+        let (yp, ym) = (veh.observe(&x0, &fp), veh.observe(&x0, &fm));
         for k in 0..NY {
             gd[(k, col)] = (yp[k] - ym[k]) / 2.0;
         }

@@ -2,6 +2,7 @@
 //! a vehicle's metrics in the linear and time modes.
 
 pub mod catalog;
+pub mod catalog_doc;
 pub mod evaluate;
 pub mod linear_metrics;
 pub mod resolve;

@@ -47,13 +47,14 @@ fn point_accel(x: &State, frame: &Frame, c: &Vector3<f64>) -> Vector3<f64> {
 }
 
 impl Vehicle {
-    /// The outputs at state `x` with state derivative `dx` and instant `frame`.
-    pub fn observe(&self, x: &State, dx: &State, frame: &Frame) -> Outputs {
+    /// The outputs at state `x` and instant `frame` (which carries the accelerations).
+    pub fn observe(&self, x: &State, frame: &Frame) -> Outputs {
         let mut y = [0.0; out::NY];
         let (phi, theta, psi) = (x[ix::EUL], x[ix::EUL + 1], x[ix::EUL + 2]);
         let rot = rotation(phi, theta, psi);
         let (sp, cp) = (sin(psi), cos(psi));
-        y[out::YAW_RATE] = dx[ix::EUL + 2];
+        let (q, r) = (x[ix::OMEGA + 1], x[ix::OMEGA + 2]);
+        y[out::YAW_RATE] = (q * sin(phi) + r * cos(phi)) / cos(theta);
         let a = rot * point_accel(x, frame, &self.total_cg);
         y[out::LAT_ACC] = -sp * a.x + cp * a.y;
         y[out::ROLL] = phi;

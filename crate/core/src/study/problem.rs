@@ -59,6 +59,15 @@ impl StudyProblem {
         spec
     }
 
+    /// The vehicle of a design given in display units (as in results.json).
+    pub fn vehicle_from_user(&self, values: &[f64]) -> VehicleSpec {
+        let mut spec = self.study.vehicle.clone();
+        for (v, &x) in self.study.variables.iter().zip(values) {
+            v.def.accessor.set(&mut spec, v.def.unit.to_si(x));
+        }
+        spec
+    }
+
     /// All metrics of a vehicle (the evaluator, nothing counted).
     pub fn metrics(&self, spec: &VehicleSpec) -> MetricsResult {
         (self.evaluator)(spec)

@@ -119,10 +119,13 @@ fn drive(mut run: StudyRun, dir: &Path, stop_after_steps: Option<usize>) -> CliR
     });
     write(&dir.join("timing.json"), &format!("{}\n", serde_json::to_string_pretty(&timing).unwrap_or_default()))?;
     let r = run.results().ok_or_else(|| input_error("run finished without results"))?;
-    let (better, _) = report::dominating_handling(r);
+    let c = report::handling_check(r);
     eprintln!(
-        "olley: done: {} Pareto designs, {better} better than the original in every handling objective at no more penalty; {evals} evaluations in {secs:.1} s; results in {}",
+        "olley: done: {} Pareto designs; at no more penalty than the original: {} better in every handling objective, {} no worse in any and better in one; original penalty {}; {evals} evaluations in {secs:.1} s; results in {}",
         r.pareto.len(),
+        c.strict,
+        c.weak,
+        r.original.penalty.map_or("-".into(), |p| format!("{p:.4}")),
         dir.display()
     );
     Ok(())

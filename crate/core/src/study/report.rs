@@ -3,6 +3,7 @@
 
 use super::metric_ids::metric_unit;
 use super::results::{DesignResult, Representative, StudyResults};
+use serde::Serialize;
 
 /// Representative designs (indices into `pareto`, which is sorted least penalty first):
 /// the best design for each objective (ties: least penalty), the least-penalty design, and the
@@ -108,11 +109,21 @@ pub fn pareto_csv(r: &StudyResults) -> String {
     s
 }
 
-/// How many Pareto designs improve on the original in every objective of the handling group
-/// and have a penalty no larger than the original's (the study's acceptance check), with the
-/// indices of the objectives checked.
-pub fn dominating_handling(r: &StudyResults) -> (usize, Vec<usize>) {
-    let handling: Vec<usize> = r
+/// The study's acceptance check against the original: Pareto designs with a penalty no larger
+/// than the original's that are (strict) better in every handling-group objective, and (weak)
+/// no worse in every handling objective and better in at least one. The weak count matters when
+/// an objective sits at its floor for the original (e.g. a yaw gain ratio of exactly 1 when the
+/// yaw response has no resonance peak, which no design can improve on).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct HandlingCheck {
+    /// Indices of the handling-group objectives.
+    pub objectives: Vec<usize>,
+    pub strict: usize,
+    pub weak: usize,
+}
+
+pub fn handling_check(r: &StudyResults) -> HandlingCheck {
+    let objectives: Vec<usize> = r
         .study
         .objectives
         .iter()
@@ -120,11 +131,15 @@ pub fn dominating_handling(r: &StudyResults) -> (usize, Vec<usize>) {
         .filter(|(_, o)| super::metric_ids::metric_group(&o.metric) == Some(crate::metrics::MetricGroup::Handling))
         .map(|(k, _)| k)
         .collect();
-    let (Some(v0), false) = (r.original.penalty, r.original.objectives.is_empty()) else { return (0, handling) };
-    let n = r
-        .pareto
+    let (Some(v0), false) = (r.original.penalty, r.original.objectives.is_empty()) else {
+        return HandlingCheck { objectives, strict: 0, weak: 0 };
+    };
+    let o = &r.original.objectives;
+    let ok: Vec<&DesignResult> = r.pareto.iter().filter(|d| d.penalty.is_some_and(|p| p <= v0)).collect();
+    let strict = ok.iter().filter(|d| objectives.iter().all(|&k| d.objectives[k] < o[k])).count();
+    let weak = ok
         .iter()
-        .filter(|d| d.penalty.is_some_and(|p| p <= v0) && handling.iter().all(|&k| d.objectives[k] < r.original.objectives[k]))
+        .filter(|d| objectives.iter().all(|&k| d.objectives[k] <= o[k]) && objectives.iter().any(|&k| d.objectives[k] < o[k]))
         .count();
-    (n, handling)
+    HandlingCheck { objectives, strict, weak }
 }

@@ -5,3 +5,8 @@ pub mod weighting;
 pub mod coherence;
 pub mod road;
 pub mod characteristic;
+pub mod road_profile;
+pub mod weighting_filter;
+pub mod comfort;
+pub mod evaluation;
+pub mod frf;

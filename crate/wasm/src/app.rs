@@ -73,3 +73,14 @@ mod tests {
         }
     }
 }
+
+/// Problems of a `.tir` tyre property file as olley-core's Magic Formula reader reports them
+/// (empty = usable): `[{path, message}]`.
+#[wasm_bindgen]
+pub fn check_tir(text: &str) -> Result<JsValue, JsError> {
+    let errs: Vec<crate::study::FieldError> = match olley_core::tyre::magic_formula::MagicFormula::from_tir_text(text) {
+        Ok(_) => vec![],
+        Err(e) => vec![e.into()],
+    };
+    to_js(&errs)
+}

@@ -40,4 +40,5 @@ pub fn parallel_check(points: usize, steps: usize) -> Vec<f64> {
 // App-facing functions (issue 8): charts and the study/explore translation.
 pub mod app;
 pub mod chart;
+pub mod explore;
 pub mod study;

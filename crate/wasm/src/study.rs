@@ -65,8 +65,8 @@ pub fn variable_catalog() -> Result<JsValue, JsError> {
     to_js(&list)
 }
 
-/// The study's vehicle with a design's values (SI, enabled variables in file order) written in:
-/// a vehicle file the CLI reads.
+/// The study's vehicle with a design's values (display units as in the results, enabled
+/// variables in file order) written in: a vehicle file the CLI reads.
 pub fn design_spec(study: &study::Study, values: &[f64]) -> Result<olley_core::vehicle::VehicleSpec, String> {
     if values.len() != study.variables.len() {
         return Err(format!("a design of this study has {} values, got {}", study.variables.len(), values.len()));
@@ -76,7 +76,7 @@ pub fn design_spec(study: &study::Study, values: &[f64]) -> Result<olley_core::v
     }
     let mut v = study.vehicle.clone();
     for (var, &x) in study.variables.iter().zip(values) {
-        var.def.accessor.set(&mut v, x);
+        var.def.accessor.set(&mut v, var.def.unit.to_si(x));
     }
     Ok(v)
 }
@@ -108,8 +108,12 @@ mod tests {
     #[test]
     fn the_reference_design_gives_back_the_reference_vehicle() {
         let s = study::validate_one(&StudyFile::default_study()).map_err(|e| e.to_string()).unwrap();
-        let reference: Vec<f64> = s.variables.iter().map(|v| v.reference).collect();
-        assert_eq!(design_spec(&s, &reference).unwrap(), s.vehicle);
+        let reference: Vec<f64> = s.variables.iter().map(|v| v.def.unit.to_user(v.reference)).collect();
+        let back = design_spec(&s, &reference).unwrap();
+        for v in &s.variables {
+            let (a, b) = (v.def.accessor.get(&back), v.reference);
+            assert!((a - b).abs() <= 1e-12 * b.abs().max(1e-9), "{}: {a} vs {b}", v.def.id);
+        }
         let mut moved = reference.clone();
         moved[0] += 0.001;
         assert_ne!(design_spec(&s, &moved).unwrap(), s.vehicle);

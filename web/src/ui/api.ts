@@ -89,13 +89,15 @@ export interface Design {
 }
 
 export interface GenerationStats {
+  /** Generations completed (0 = the initial population preselected from the DOE). */
   generation: number;
-  hypervolume: number;
+  evaluations: number;
   non_dominated: number;
-  best_penalty: number;
-  median_penalty: number;
-  evaluations_per_s: number;
-  [k: string]: unknown;
+  feasible: number;
+  invalid: number;
+  best_penalty: number | null;
+  median_penalty: number | null;
+  hypervolume: number;
 }
 
 export interface Progress {

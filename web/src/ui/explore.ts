@@ -234,6 +234,17 @@ export class ExploreView implements View {
     this.criteria.replaceChildren(...items.map(([t, ok]) => h('li', { class: ok === null ? 'na' : ok ? 'pass' : 'fail' }, h('span', { class: 'badge' }, ok === null ? 'n/a' : ok ? 'pass' : 'fail'), ' ', t)));
   }
 
+  /** Front camber curve from olley-core's kinematics, when this build has it. */
+  private async kinematics(): Promise<void> {
+    try {
+      const k = await this.state.engine.call('kinematics', { vehicle: JSON.stringify(this.vehicle) });
+      const c = await this.state.engine.call('chart', { width: 520, height: 300, xLabel: 'wheel travel (mm)', yLabel: 'camber (deg)', series: [{ name: 'front camber', x: k.travel.map((t) => t * 1e3), y: k.front.camber.map((v) => (v * 180) / Math.PI), colour: 3 }] });
+      this.kinPlot.render(c);
+    } catch (e) {
+      this.kinPlot.note(`Kinematic curves unavailable: ${e instanceof Error ? e.message : String(e)}`);
+    }
+  }
+
   private async drawPlots(r: ExploreResult): Promise<void> {
     const call = this.state.engine;
     const jobs: Promise<void>[] = [];
@@ -241,6 +252,8 @@ export class ExploreView implements View {
       const f = r.frf;
       jobs.push(call.call('chart', { width: 520, height: 300, xLabel: 'frequency (Hz)', yLabel: 'yaw rate / steer (1/s)', xLog: true, series: [{ name: 'yaw rate', x: f.frequency_hz, y: f.yaw_rate.gain, colour: 1 }] }).then((c) => this.frfPlot.render(c)));
     }
+    if (!r.ride_spectrum) this.ridePlot.note('The seat-acceleration spectrum is not exported by olley-core yet; the RMS values are in the table.');
+    if (!r.kinematics) void this.kinematics();
     if (r.ride_spectrum) {
       const s = r.ride_spectrum;
       jobs.push(call.call('chart', { width: 520, height: 300, xLabel: 'frequency (Hz)', yLabel: 'PSD ((m/s²)²/Hz)', xLog: true, series: [{ name: 'seat', x: s.frequency_hz, y: s.psd, colour: 2 }] }).then((c) => this.ridePlot.render(c)));

@@ -75,6 +75,15 @@ export class Plot {
       opts.caption ? h('p', { class: 'plot-note' }, opts.caption) : null);
   }
 
+  /** Replaces the plot by a short explanation (e.g. data this build cannot compute yet). */
+  note(text: string): void {
+    this.svgText = '';
+    this.panels = [];
+    this.overlay = null;
+    this.stage.style.aspectRatio = '';
+    this.stage.replaceChildren(h('p', { class: 'plot-note' }, text));
+  }
+
   get panelMaps(): PanelMap[] {
     return this.panels;
   }

@@ -10,6 +10,7 @@ export interface RunProgress {
   generation: number;
   generations: number;
   evaluations: number;
+  planned_evaluations: number;
   evaluations_per_s: number;
   stats: GenerationStats | null;
   /** Objective vectors of the current non-dominated set. */

@@ -103,8 +103,8 @@ export class ResultsView implements View {
     await Promise.allSettled([
       e.call('chart', { width: 520, height: 300, xLabel: 'generation', yLabel: 'hypervolume', series: [{ name: 'hv', x: g, y: r.stats.map((s) => s.hypervolume), colour: 1 }] }).then((c) => this.hvPlot.render(c)),
       e.call('chart', { width: 520, height: 300, xLabel: 'generation', yLabel: 'penalty V', series: [
-        { name: 'best', x: g, y: r.stats.map((s) => s.best_penalty), colour: 3 },
-        { name: 'median', x: g, y: r.stats.map((s) => s.median_penalty), colour: 2, dashed: true }] }).then((c) => this.penPlot.render(c)),
+        { name: 'best', x: g, y: r.stats.map((s) => s.best_penalty ?? NaN), colour: 3 },
+        { name: 'median', x: g, y: r.stats.map((s) => s.median_penalty ?? NaN), colour: 2, dashed: true }] }).then((c) => this.penPlot.render(c)),
     ]);
   }
 

@@ -93,7 +93,6 @@ export class RunView implements View {
     this.doneBox.replaceChildren();
     this.stats = [];
     this.abort = new AbortController();
-    const t0 = performance.now();
     const g0 = from?.generation ?? 0;
     this.text.textContent = `generation ${g0}/${generations} · sampling the design of experiments…`;
     this.bar.value = g0 / Math.max(1, generations);
@@ -103,7 +102,7 @@ export class RunView implements View {
     try {
       result = await this.state.engine.call('runStudy', { text: JSON.stringify(study), checkpoint: from?.checkpoint ?? null }, {
         signal: this.abort.signal,
-        onProgress: (p) => this.progress(p, study, t0, g0),
+        onProgress: (p) => this.progress(p, study),
       });
     } catch (e) {
       failure = e instanceof Error ? e.message : String(e);
@@ -131,10 +130,9 @@ export class RunView implements View {
     this.saving = this.saving.then(() => saveRun(rec));
   }
 
-  private progress(p: RunProgress, study: Study, t0: number, g0: number): void {
-    const done = p.generation - g0;
-    const perGen = done > 0 ? (performance.now() - t0) / 1000 / done : null;
-    const left = perGen === null ? null : perGen * (p.generations - p.generation);
+  private progress(p: RunProgress, study: Study): void {
+    // ETA from the evaluations still planned at the recent rate (DOE and generations alike).
+    const left = p.evaluations_per_s > 0 ? (p.planned_evaluations - p.evaluations) / p.evaluations_per_s : null;
     this.bar.value = p.generation / Math.max(1, p.generations);
     this.text.textContent = `generation ${p.generation}/${p.generations} · ETA ${eta(left)} · ${fmt(p.evaluations_per_s, 3)} evaluations/s · ${p.evaluations} evaluations`;
     if (p.stats) this.stats.push(p.stats);

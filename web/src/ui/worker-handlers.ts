@@ -9,7 +9,7 @@ import type { AppApi, AppMethod, RunProgress } from './protocol-app';
 interface Runner {
   finished(): boolean;
   /** Runs the next step (the DOE first, then one generation) and reports progress. */
-  step(): { generation: number; generations: number; evaluations: number; evaluations_per_s: number; stats: GenerationStats | null; front: number[][] };
+  step(): { generation: number; generations: number; evaluations: number; planned_evaluations: number; stats: GenerationStats | null; front: number[][] };
   checkpoint(): string;
   results(cancelled: boolean): StudyResults;
   free(): void;
@@ -78,9 +78,14 @@ export const appHandlers: { [M in AppMethod]: AppHandler<M> } = {
     const run = checkpoint ? R.resume(text, checkpoint) : R.start(text);
     try {
       let cancelled = false;
+      let t = performance.now();
+      let done: number | null = null;
       while (!run.finished()) {
         const p = run.step();
-        const event: RunProgress = { ...p, checkpoint: run.checkpoint() };
+        const now = performance.now();
+        const rate = done === null || now <= t ? 0 : ((p.evaluations - done) * 1000) / (now - t);
+        [t, done] = [now, p.evaluations];
+        const event: RunProgress = { ...p, evaluations_per_s: rate, checkpoint: run.checkpoint() };
         ctx.progress(event);
         // Yield so a cancel message is seen; stop at this generation boundary if asked.
         await ctx.checkpoint();

@@ -65,6 +65,7 @@ mod tests {
     use super::*;
 
     #[test]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn runs_everywhere_and_keeps_order() {
         let items: Vec<u64> = (0..1000).collect();
         let out = par_map(&items, |&x| x * x);
@@ -72,6 +73,7 @@ mod tests {
     }
 
     #[test]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn batch_equals_sequential_bit_for_bit() {
         let par = check_batch(16, 500);
         let seq: Vec<f64> = (0..16).map(|i| oscillator_rms(omega_of(i), zeta_of(i), 500, 1e-3, excitation)).collect();
@@ -79,7 +81,26 @@ mod tests {
         assert!(par.iter().all(|v| v.is_finite() && *v > 0.0));
     }
 
+    /// FNV-1a over the little-endian bits of every value.
+    fn fnv(values: &[f64]) -> u64 {
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        for b in values.iter().flat_map(|v| v.to_bits().to_le_bytes()) {
+            h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
+        }
+        h
+    }
+
+    /// Cross-platform golden: recorded from the native build; the same test compiled to wasm32
+    /// (`make test-wasm`) must reproduce it, and tests/engine.spec.mjs checks both browser flavours
+    /// against the same constant. A change in the batch itself must update all three.
     #[test]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+    fn batch_is_bit_identical_to_the_native_golden() {
+        assert_eq!(fnv(&check_batch(48, 4000)), 0x8d6e_3fc1_fbf4_b433);
+    }
+
+    #[test]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn oscillator_matches_forced_steady_state_amplitude() {
         // u = sin(Ωt): steady amplitude |X| = 1/sqrt((1-r²)² + (2ζr)²), r = Ω/ω; RMS = |X|/√2.
         // 40 s at ζ = 0.2 lets the transient (time constant 1/(ζω) < 1 s) die out fully.

@@ -42,3 +42,4 @@ pub mod app;
 pub mod chart;
 pub mod explore;
 pub mod study;
+pub mod study_run;

@@ -257,6 +257,23 @@ impl StudyRun {
     }
 }
 
+// Added for the browser app (issue 8): the live front and cancel-with-results.
+impl StudyRun {
+    /// Objective vectors of the current population's valid rank-0 members (for live plots).
+    pub fn front(&self) -> Vec<Vec<f64>> {
+        self.state.optimizer.as_ref().map_or_else(Vec::new, |o| o.non_dominated().iter().map(|i| i.evaluation.objectives.clone()).collect())
+    }
+
+    /// Ends the run at its last completed generation: the next step computes the results from
+    /// the current population (the browser's Cancel keeps what was done). No effect before the
+    /// optimizer has started or after the results exist.
+    pub fn finish_early(&mut self) {
+        if self.state.phase == Phase::Generations {
+            self.state.phase = Phase::Finalise;
+        }
+    }
+}
+
 #[cfg(test)]
 #[path = "run_tests.rs"]
 mod tests;

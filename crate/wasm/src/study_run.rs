@@ -1,0 +1,131 @@
+//! The study run for the worker: olley-core's step-wise `StudyRun` behind a wasm-bindgen class.
+//! The worker calls `step()` once per unit of work (original, DOE chunk, generation) and stores
+//! `checkpoint()` after each; `resume` continues from such a checkpoint.
+
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+use crate::app::to_js;
+use olley_core::study::model::model_evaluator;
+use olley_core::study::report::{comparison, pareto_csv};
+use olley_core::study::results::{results_json, DesignResult, StudyResults};
+use olley_core::study::run::{Checkpoint, Phase, StudyRun};
+use olley_core::study::stats::GenerationStats;
+use olley_core::study::{validate, StudyFile};
+
+fn js(e: impl std::fmt::Display) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+#[wasm_bindgen]
+pub struct StudyRunner {
+    run: StudyRun,
+}
+
+#[derive(Serialize)]
+struct StepReport<'a> {
+    generation: usize,
+    generations: usize,
+    evaluations: usize,
+    planned_evaluations: usize,
+    stats: Option<&'a GenerationStats>,
+    front: Vec<Vec<f64>>,
+}
+
+#[derive(Serialize)]
+struct Design<'a> {
+    id: i64,
+    variables: &'a [f64],
+    objectives: &'a [f64],
+    penalty: f64,
+    metrics: &'a std::collections::BTreeMap<String, f64>,
+}
+
+fn design(id: i64, d: &DesignResult) -> Design<'_> {
+    Design { id, variables: &d.variables, objectives: &d.objectives, penalty: d.penalty.unwrap_or(f64::NAN), metrics: &d.metrics }
+}
+
+#[derive(Serialize)]
+struct PageResults<'a> {
+    objective_labels: &'a [String],
+    original: Design<'a>,
+    pareto: Vec<Design<'a>>,
+    stats: &'a [GenerationStats],
+    representatives: std::collections::BTreeMap<&'a str, usize>,
+    generation: usize,
+    cancelled: bool,
+    json: String,
+    pareto_csv: String,
+    comparison_csv: String,
+}
+
+fn page_results(r: &StudyResults, cancelled: bool) -> PageResults<'_> {
+    PageResults {
+        objective_labels: &r.objectives,
+        original: design(-1, &r.original),
+        pareto: r.pareto.iter().enumerate().map(|(i, d)| design(i as i64, d)).collect(),
+        stats: &r.generations,
+        representatives: r.representatives.iter().map(|x| (x.label.as_str(), x.design)).collect(),
+        generation: r.generations.last().map_or(0, |s| s.generation),
+        cancelled,
+        json: results_json(r),
+        pareto_csv: pareto_csv(r),
+        comparison_csv: comparison(r).to_csv(),
+    }
+}
+
+#[wasm_bindgen]
+impl StudyRunner {
+    /// A new run of study-file text; the first validation error is the exception.
+    pub fn start(study: &str) -> Result<StudyRunner, JsError> {
+        let file = StudyFile::from_json(study).map_err(js)?;
+        let s = validate(&file).map_err(|mut e| js(e.swap_remove(0)))?;
+        let run = StudyRun::new(file, model_evaluator(&s)).map_err(|mut e| js(e.swap_remove(0)))?;
+        Ok(StudyRunner { run })
+    }
+
+    /// Continues from `checkpoint()` text.
+    pub fn resume(_study: &str, checkpoint: &str) -> Result<StudyRunner, JsError> {
+        let c: Checkpoint = serde_json::from_str(checkpoint).map_err(|e| js(format!("checkpoint: {e}")))?;
+        let s = validate(&c.study).map_err(|mut e| js(e.swap_remove(0)))?;
+        let evaluator = model_evaluator(&s);
+        Ok(StudyRunner { run: StudyRun::resume(c, evaluator).map_err(js)? })
+    }
+
+    pub fn finished(&self) -> bool {
+        self.run.is_done()
+    }
+
+    /// One step; returns `{generation, generations, evaluations, planned_evaluations, stats, front}`.
+    pub fn step(&mut self) -> Result<JsValue, JsError> {
+        let p = self.run.step().map_err(js)?;
+        let stats = self.run.stats().last();
+        to_js(&StepReport {
+            generation: p.generation,
+            generations: p.generations,
+            evaluations: p.evaluations,
+            planned_evaluations: p.planned_evaluations,
+            stats,
+            front: self.run.front(),
+        })
+    }
+
+    /// The whole state as JSON text, for IndexedDB.
+    pub fn checkpoint(&self) -> Result<String, JsError> {
+        serde_json::to_string(&self.run.checkpoint()).map_err(js)
+    }
+
+    /// The results (after the last step). With `cancelled`, a run still in its generations is
+    /// finished early from its last completed generation first.
+    pub fn results(&mut self, cancelled: bool) -> Result<JsValue, JsError> {
+        if cancelled && !self.run.is_done() {
+            self.run.finish_early();
+            if self.run.progress().phase != Phase::Finalise {
+                return Err(js("cancelled before the first generation: nothing to keep yet"));
+            }
+            self.run.step().map_err(js)?;
+        }
+        let r = self.run.results().ok_or_else(|| js("the run has no results yet (cancelled before the first generation)"))?;
+        to_js(&page_results(r, cancelled))
+    }
+}

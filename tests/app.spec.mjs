@@ -145,6 +145,7 @@ describe('app', () => {
     assert.ok(col.length > 5 && col.some((t) => /\d/.test(t)));
     await shot(s.page, 'results');
     await tid(s.page, 'copy-link').click();
+    await s.page.waitForFunction(() => /#s1=/.test(document.querySelector('[data-testid="share-url"]')?.textContent ?? ''));
     const url = (await tid(s.page, 'share-url').textContent()).trim();
     assert.match(url, /#s1=[A-Za-z0-9_-]+$/);
     shared = { url, count, col };

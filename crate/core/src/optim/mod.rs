@@ -13,6 +13,7 @@ pub mod problems;
 pub mod problem;
 pub mod rm_meda;
 pub mod rng;
+pub mod sobol;
 pub mod sorting;
 
 pub use constraint::ConstraintHandling;

@@ -5,6 +5,7 @@
 //! runs an algorithm step by step (initialise, `step`, inspect, serialise/resume).
 
 pub mod constraint;
+pub mod hypervolume;
 pub mod indicators;
 pub mod nsga2;
 pub mod optimizer;

@@ -72,7 +72,7 @@ pub fn local_pca(data: &[Vec<f64>], k: usize, latent: usize, max_iterations: usi
             return Partition { clusters, iterations: iteration, converged: true };
         }
         assignment = new;
-        clusters = refit(data, &assignment, k, latent, rng);
+        clusters = refit(data, &assignment, clusters, latent, rng);
     }
     Partition { clusters, iterations: max_iterations, converged: false }
 }
@@ -92,12 +92,20 @@ fn assign(data: &[Vec<f64>], clusters: &[Cluster]) -> Vec<usize> {
         .collect()
 }
 
-fn refit(data: &[Vec<f64>], assignment: &[usize], k: usize, latent: usize, rng: &mut ChaCha8Rng) -> Vec<Cluster> {
-    (0..k)
-        .map(|j| {
+/// Refits every cluster to its new members; a cluster whose member list did not change keeps
+/// its fit (identical input gives an identical fit, so this only saves time).
+fn refit(data: &[Vec<f64>], assignment: &[usize], old: Vec<Cluster>, latent: usize, rng: &mut ChaCha8Rng) -> Vec<Cluster> {
+    old.into_iter()
+        .enumerate()
+        .map(|(j, c)| {
             let members: Vec<usize> = (0..data.len()).filter(|&i| assignment[i] == j).collect();
-            let members = if members.is_empty() { vec![below(rng, data.len())] } else { members };
-            Cluster::fit(data, members, latent)
+            if members.is_empty() {
+                Cluster::fit(data, vec![below(rng, data.len())], latent)
+            } else if members == c.members {
+                c
+            } else {
+                Cluster::fit(data, members, latent)
+            }
         })
         .collect()
 }

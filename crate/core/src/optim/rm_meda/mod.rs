@@ -21,9 +21,13 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Repair {
-    /// Reset to a uniform random value inside the bounds (the paper, §III-C).
+    /// Reset each violating variable to a uniform random value inside its bounds (the paper's
+    /// rule as summarised in rm-meda.md). Breaks the variable linkage whenever the Pareto set
+    /// touches a bound (see docs/optimizer.md: F4 stalls at mean g ≈ 1.4).
     Random,
-    /// Clamp to the violated bound.
+    /// Clamp each violating variable to the bound it crossed (default). When the 25 % box
+    /// extension pushes x₁ below 0 on F4, every linked xᵢ = x₁ crosses together and clamping
+    /// keeps them equal, i.e. on the Pareto set.
     Clamp,
 }
 
@@ -48,7 +52,7 @@ pub struct RmMedaConfig {
 
 impl Default for RmMedaConfig {
     fn default() -> Self {
-        Self { clusters: 5, extension: 0.25, max_pca_iterations: 50, repair: Repair::Random, normalise: false, noise_floor: 1e-10 }
+        Self { clusters: 5, extension: 0.25, max_pca_iterations: 50, repair: Repair::Clamp, normalise: false, noise_floor: 1e-10 }
     }
 }
 

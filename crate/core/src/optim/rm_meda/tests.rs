@@ -1,0 +1,185 @@
+use super::eigen::dot;
+use super::local_pca::local_pca;
+use super::model::boxes;
+use crate::optim::indicators::igd;
+use crate::optim::problems::Benchmark;
+use crate::optim::rng::uniform;
+use crate::optim::{Optimizer, OptimizerConfig, Problem};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+/// The corners of an (m−1)-dimensional box with side lengths 1, 2, …, m−1 (plus optional
+/// interior points), rotated into n = 30 dimensions by a random orthonormal basis. Corners only
+/// give a diagonal covariance in the box basis, so the principal axes are the box axes and the
+/// extreme projections are known exactly.
+fn box_data(latent: usize, interior: usize, rng: &mut ChaCha8Rng) -> (Vec<Vec<f64>>, Vec<f64>) {
+    let n = 30;
+    let mut basis: Vec<Vec<f64>> = Vec::new();
+    while basis.len() < latent {
+        let mut v: Vec<f64> = (0..n).map(|_| uniform(rng) - 0.5).collect();
+        for b in &basis {
+            let p = dot(&v, b);
+            v.iter_mut().zip(b).for_each(|(x, y)| *x -= p * y);
+        }
+        let norm = dot(&v, &v).sqrt();
+        basis.push(v.iter().map(|x| x / norm).collect());
+    }
+    let sides: Vec<f64> = (1..=latent).map(|i| i as f64).collect();
+    let mut latent_pts: Vec<Vec<f64>> = (0..1usize << latent).map(|c| (0..latent).map(|i| if c >> i & 1 == 1 { sides[i] } else { 0.0 }).collect()).collect();
+    for _ in 0..interior {
+        latent_pts.push(sides.iter().map(|s| s * uniform(rng)).collect());
+    }
+    let pts = latent_pts.iter().map(|t| (0..n).map(|j| 0.3 + t.iter().zip(&basis).map(|(ti, b)| ti * b[j]).sum::<f64>()).collect()).collect();
+    (pts, sides)
+}
+
+/// The sampling box has m − 1 axes and, per axis, the members' own projection range widened by
+/// 25 % at each end. A port that takes min/max over the whole latent matrix (right only for two
+/// objectives) would give every axis the widest range and fail here.
+#[test]
+fn box_is_per_axis_with_m_minus_1_dimensions_for_3_and_8_objectives() {
+    let mut rng = ChaCha8Rng::seed_from_u64(8);
+    for m in [3usize, 8] {
+        let latent = m - 1;
+        let (data, sides) = box_data(latent, 0, &mut rng);
+        let part = local_pca(&data, 1, latent, 50, &mut rng);
+        let b = &boxes(&data, &part.clusters, latent, 0.25, 0.0)[0];
+        assert_eq!(b.directions.len(), latent);
+        assert_eq!(b.lower.len(), latent);
+        let mut widths: Vec<f64> = b.lower.iter().zip(&b.upper).map(|(l, u)| u - l).collect();
+        widths.sort_by(f64::total_cmp);
+        for (w, s) in widths.iter().zip(&sides) {
+            assert!((w - 1.5 * s).abs() < 1e-9, "m {m}: widths {widths:?}");
+        }
+        // Data exactly on the subspace: the discarded eigenvalues vanish.
+        assert!(b.noise_sd < 1e-6, "{}", b.noise_sd);
+        let vol: f64 = sides.iter().map(|s| 1.5 * s).product();
+        assert!((b.volume - vol).abs() < 1e-9 * vol);
+    }
+}
+
+/// Noise variance = mean of the discarded eigenvalues λ_m … λ_n of the cluster covariance.
+#[test]
+fn noise_is_mean_of_discarded_eigenvalues() {
+    let mut rng = ChaCha8Rng::seed_from_u64(4);
+    let (n, s, m) = (10usize, 25usize, 3usize);
+    let data: Vec<Vec<f64>> = (0..s).map(|_| (0..n).map(|j| uniform(&mut rng) * (1.0 + j as f64)).collect()).collect();
+    let part = local_pca(&data, 1, m - 1, 50, &mut rng);
+    let b = &boxes(&data, &part.clusters, m - 1, 0.25, 0.0)[0];
+    let mean: Vec<f64> = (0..n).map(|j| data.iter().map(|p| p[j]).sum::<f64>() / s as f64).collect();
+    // Total variance minus the variance along the m−1 retained directions = Σ discarded λ.
+    let total: f64 = data.iter().map(|p| p.iter().zip(&mean).map(|(x, y)| (x - y) * (x - y)).sum::<f64>()).sum::<f64>() / (s - 1) as f64;
+    let kept: f64 = b.directions.iter().map(|u| data.iter().map(|p| { let d: Vec<f64> = p.iter().zip(&mean).map(|(x, y)| x - y).collect(); dot(&d, u).powi(2) }).sum::<f64>() / (s - 1) as f64).sum();
+    let sigma = (total - kept) / (n - m + 1) as f64;
+    assert!((b.noise_sd * b.noise_sd - sigma).abs() < 1e-10, "{} vs {sigma}", b.noise_sd * b.noise_sd);
+}
+
+/// Local PCA separates two distant line segments (K = 2, 1-D subspaces) and stops when the
+/// partition no longer changes.
+#[test]
+fn local_pca_partitions_and_converges() {
+    let mut rng = ChaCha8Rng::seed_from_u64(6);
+    let mut data = Vec::new();
+    for i in 0..20 {
+        let t = i as f64 / 19.0;
+        data.push(vec![t, 0.0, 0.0]);
+        data.push(vec![5.0, 5.0 + t, 5.0]);
+    }
+    let part = local_pca(&data, 2, 1, 50, &mut rng);
+    assert!(part.converged, "{}", part.iterations);
+    for c in &part.clusters {
+        assert_eq!(c.members.len(), 20);
+        let first = data[c.members[0]][0] < 2.0;
+        assert!(c.members.iter().all(|&i| (data[i][0] < 2.0) == first));
+    }
+}
+
+/// DTLZ2's distance function g = Σ (x_M − ½)² over the population (0 on the Pareto set).
+fn mean_g(o: &Optimizer, m: usize) -> f64 {
+    let pop = o.population();
+    pop.iter().map(|i| i.x[m - 1..].iter().map(|v| (v - 0.5) * (v - 0.5)).sum::<f64>()).sum::<f64>() / pop.len() as f64
+}
+
+fn rm_meda_on(p: &Benchmark, pop: usize, gens: usize, seed: u64) -> Optimizer {
+    let mut o = Optimizer::new(OptimizerConfig::rm_meda(pop, seed)).unwrap();
+    o.initialise_random(p).unwrap();
+    for _ in 0..gens {
+        o.step(p).unwrap();
+    }
+    o
+}
+
+/// Three objectives: the population converges onto the sphere (g → 0) and covers it (IGD).
+#[test]
+fn dtlz2_three_objectives_converges() {
+    let p = Benchmark::by_name("dtlz2", Some(3), None).unwrap();
+    let o = rm_meda_on(&p, 100, 100, 1);
+    let g = mean_g(&o, 3);
+    let front: Vec<Vec<f64>> = o.population().iter().map(|i| i.evaluation.objectives.clone()).collect();
+    let v = igd(&front, &p.pareto_front(1000));
+    println!("3-obj: g {g}, IGD {v}");
+    // From a random start (mean g ≈ 0.83) in 10 000 evaluations.
+    assert!(g < 0.05, "mean g {g}");
+    assert!(v < 0.08, "IGD {v}");
+}
+
+/// DTLZ2 with the distance function reported as the paper's soft-constraint penalty V = g (the
+/// suspension study's regime: 8 objectives plus a penalty; pure Pareto selection alone stalls on
+/// 8-objective DTLZ2 — "dominance resistance", Purshouse & Fleming 2007 — for any algorithm).
+struct PenalisedDtlz2(Benchmark);
+impl Problem for PenalisedDtlz2 {
+    fn n_var(&self) -> usize {
+        self.0.n_var()
+    }
+    fn n_obj(&self) -> usize {
+        self.0.n_obj()
+    }
+    fn bounds(&self) -> &[(f64, f64)] {
+        self.0.bounds()
+    }
+    fn evaluate(&self, x: &[f64]) -> crate::optim::Evaluation {
+        let m = self.n_obj();
+        let g: f64 = x[m - 1..].iter().map(|v| (v - 0.5) * (v - 0.5)).sum();
+        crate::optim::Evaluation::with_penalty(self.0.evaluate(x).objectives, g)
+    }
+}
+
+/// Eight objectives, ~20 points per cluster (K = 5, N = 100, n = 30): a 7-dimensional box per
+/// cluster, the model stays well-formed and the population converges (g falls). IGD is printed
+/// next to that of random designs placed on the front (not asserted: at this budget the
+/// population is still far from the front).
+#[test]
+fn dtlz2_eight_objectives_converges_and_spreads() {
+    let p = PenalisedDtlz2(Benchmark::by_name("dtlz2", Some(8), Some(30)).unwrap());
+    let mut o = Optimizer::new(OptimizerConfig::rm_meda(100, 2)).unwrap();
+    o.initialise_random(&p).unwrap();
+    let g0 = mean_g(&o, 8);
+    for _ in 0..100 {
+        o.step(&p).unwrap();
+    }
+    let g = mean_g(&o, 8);
+    let reference = p.0.pareto_front(700);
+    let front: Vec<Vec<f64>> = o.population().iter().map(|i| i.evaluation.objectives.clone()).collect();
+    let v = igd(&front, &reference);
+    // Baseline: 100 random position vectors placed exactly on the front (g = 0).
+    let mut rng = ChaCha8Rng::seed_from_u64(9);
+    let random_front: Vec<Vec<f64>> = (0..100).map(|_| {
+        let mut x: Vec<f64> = (0..30).map(|_| uniform(&mut rng)).collect();
+        x[7..].iter_mut().for_each(|v| *v = 0.5);
+        p.0.evaluate(&x).objectives
+    }).collect();
+    let v_random = igd(&random_front, &reference);
+    let _ = v_random;
+    println!("8-obj: g {g0} -> {g}, IGD {v} (random on-front {v_random})");
+    // Convergence is slow in this regime (an EDA with 20 points per 7-D cluster samples about as
+    // widely as its parents spread) but steady: a 5-fold reduction in 10 000 evaluations.
+    assert!(g < 0.2 * g0, "g {g0} -> {g}");
+    // The model on the final population: a cluster with at least 8 members has a 7-D box; a
+    // smaller one has s − 1 axes (its data rank) and still a positive, floored volume.
+    let data: Vec<Vec<f64>> = o.population().iter().map(|i| i.x.clone()).collect();
+    let part = local_pca(&data, 5, 7, 50, &mut rng);
+    for (c, b) in part.clusters.iter().zip(boxes(&data, &part.clusters, 7, 0.25, 0.0)) {
+        assert_eq!(b.lower.len(), 7.min(c.members.len() - 1), "cluster of {}", c.members.len());
+        assert!(b.volume > 0.0 && b.volume.is_finite() && b.noise_sd.is_finite());
+    }
+}

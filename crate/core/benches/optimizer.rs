@@ -1,0 +1,84 @@
+//! Optimizer benchmarks (harness-free `main`: one process, no extra dependency, and the F1–F10
+//! table is a long batch job rather than a statistical micro-benchmark that criterion would
+//! repeat many times — on a shared 2-core VM one deterministic pass is what we can afford).
+//!
+//! `cargo bench -p olley-core --bench optimizer`            optimizer overhead per generation
+//! `cargo bench -p olley-core --bench optimizer -- table`   RM-MEDA vs NSGA-II on F1–F10 (10 seeds)
+//! Run with RAYON_NUM_THREADS=1 to keep to one core.
+
+use olley_core::optim::indicators::igd;
+use olley_core::optim::problems::Benchmark;
+use olley_core::optim::{evaluate_batch, Optimizer, OptimizerConfig, Problem};
+use std::time::Instant;
+
+fn main() {
+    if std::env::args().any(|a| a == "table") {
+        table();
+    } else {
+        overhead();
+    }
+}
+
+/// Mean time of `step` minus the mean time of evaluating the same number of designs.
+fn overhead() {
+    println!("| objectives | variables | population | algorithm | step (ms) | evaluations (ms) | overhead (ms/generation) |");
+    println!("|---|---|---|---|---|---|---|");
+    for m in [2usize, 8] {
+        let p = Benchmark::by_name("dtlz2", Some(m), Some(30)).unwrap();
+        for (name, cfg) in [("RM-MEDA", OptimizerConfig::rm_meda(100, 1)), ("NSGA-II", OptimizerConfig::nsga2(100, 1))] {
+            let mut o = Optimizer::new(cfg).unwrap();
+            o.initialise_random(&p).unwrap();
+            for _ in 0..20 {
+                o.step(&p).unwrap();
+            }
+            let gens = 200;
+            let t = Instant::now();
+            for _ in 0..gens {
+                o.step(&p).unwrap();
+            }
+            let step = t.elapsed().as_secs_f64() * 1e3 / gens as f64;
+            let xs: Vec<Vec<f64>> = o.population().iter().map(|i| i.x.clone()).collect();
+            let t = Instant::now();
+            for _ in 0..gens {
+                std::hint::black_box(evaluate_batch(&p, &xs));
+            }
+            let eval = t.elapsed().as_secs_f64() * 1e3 / gens as f64;
+            println!("| {m} | 30 | 100 | {name} | {step:.3} | {eval:.3} | {:.3} |", step - eval);
+        }
+    }
+}
+
+/// The paper's budgets: 10 000 evaluations for F1, F2, F5, F6; 40 000 for F4, F8; 100 000 for
+/// F3, F7, F9, F10. Population 100 (2 objectives) or 200 (3 objectives); IGD against 500 / 1000+
+/// reference points; 10 seeds.
+fn table() {
+    let budgets = [(1, 10_000), (2, 10_000), (3, 100_000), (4, 40_000), (5, 10_000), (6, 10_000), (7, 100_000), (8, 40_000), (9, 100_000), (10, 100_000)];
+    println!("| problem | evaluations | RM-MEDA IGD median | RM-MEDA min–max | NSGA-II IGD median | NSGA-II min–max |");
+    println!("|---|---|---|---|---|---|");
+    let t0 = Instant::now();
+    for (k, budget) in budgets {
+        let p = Benchmark::by_name(&format!("f{k}"), None, None).unwrap();
+        let pop = if p.n_obj() == 3 { 200 } else { 100 };
+        let reference = p.pareto_front(if p.n_obj() == 3 { 1000 } else { 500 });
+        let mut cells = Vec::new();
+        for rm in [true, false] {
+            let mut v: Vec<f64> = (1..=10u64)
+                .map(|seed| {
+                    let cfg = if rm { OptimizerConfig::rm_meda(pop, seed) } else { OptimizerConfig::nsga2(pop, seed) };
+                    let mut o = Optimizer::new(cfg).unwrap();
+                    o.initialise_random(&p).unwrap();
+                    while o.evaluations() < budget {
+                        o.step(&p).unwrap();
+                    }
+                    let front: Vec<Vec<f64>> = o.non_dominated().iter().map(|i| i.evaluation.objectives.clone()).collect();
+                    igd(&front, &reference)
+                })
+                .collect();
+            v.sort_by(f64::total_cmp);
+            cells.push(format!("{:.4} | {:.4}–{:.4}", (v[4] + v[5]) / 2.0, v[0], v[9]));
+            eprintln!("f{k} {} done at {:.0} s", if rm { "RM-MEDA" } else { "NSGA-II" }, t0.elapsed().as_secs_f64());
+        }
+        println!("| F{k} | {budget} | {} | {} |", cells[0], cells[1]);
+    }
+    eprintln!("total {:.0} s", t0.elapsed().as_secs_f64());
+}

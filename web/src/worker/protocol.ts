@@ -20,7 +20,10 @@ export interface EngineInfo {
   reason: string;
 }
 
-export interface Api {
+import type { AppApi } from '../ui/protocol-app';
+
+/** The app's methods (web/src/ui/protocol-app.ts) plus the foundation's own. */
+export interface Api extends AppApi {
   /** Parallel self-check: olley-core's `check_batch` through rayon `par_map`. */
   parallelCheck: {
     req: { points: number; steps: number };

@@ -12,8 +12,12 @@ use olley_core::optim::{evaluate_batch, Optimizer, OptimizerConfig, Problem};
 use std::time::Instant;
 
 fn main() {
-    if std::env::args().any(|a| a == "table") {
-        table();
+    let args: Vec<String> = std::env::args().collect();
+    if let Some(i) = args.iter().position(|a| a == "table") {
+        // Optional: a comma-separated problem list (e.g. f4,f5) and a seed count.
+        let only: Option<Vec<u8>> = args.get(i + 1).map(|s| s.split(',').map(|t| t.trim_start_matches('f').parse().unwrap()).collect());
+        let seeds = args.get(i + 2).map_or(10, |s| s.parse().unwrap());
+        table(only, seeds);
     } else {
         overhead();
     }
@@ -51,18 +55,21 @@ fn overhead() {
 /// The paper's budgets: 10 000 evaluations for F1, F2, F5, F6; 40 000 for F4, F8; 100 000 for
 /// F3, F7, F9, F10. Population 100 (2 objectives) or 200 (3 objectives); IGD against 500 / 1000+
 /// reference points; 10 seeds.
-fn table() {
-    let budgets = [(1, 10_000), (2, 10_000), (3, 100_000), (4, 40_000), (5, 10_000), (6, 10_000), (7, 100_000), (8, 40_000), (9, 100_000), (10, 100_000)];
+fn table(only: Option<Vec<u8>>, seeds: u64) {
+    let budgets: [(u8, usize); 10] = [(1, 10_000), (2, 10_000), (3, 100_000), (4, 40_000), (5, 10_000), (6, 10_000), (7, 100_000), (8, 40_000), (9, 100_000), (10, 100_000)];
     println!("| problem | evaluations | RM-MEDA IGD median | RM-MEDA min–max | NSGA-II IGD median | NSGA-II min–max |");
     println!("|---|---|---|---|---|---|");
     let t0 = Instant::now();
     for (k, budget) in budgets {
+        if only.as_ref().is_some_and(|o| !o.contains(&k)) {
+            continue;
+        }
         let p = Benchmark::by_name(&format!("f{k}"), None, None).unwrap();
         let pop = if p.n_obj() == 3 { 200 } else { 100 };
         let reference = p.pareto_front(if p.n_obj() == 3 { 1000 } else { 500 });
         let mut cells = Vec::new();
         for rm in [true, false] {
-            let mut v: Vec<f64> = (1..=10u64)
+            let mut v: Vec<f64> = (1..=seeds)
                 .map(|seed| {
                     let cfg = if rm { OptimizerConfig::rm_meda(pop, seed) } else { OptimizerConfig::nsga2(pop, seed) };
                     let mut o = Optimizer::new(cfg).unwrap();
@@ -75,10 +82,12 @@ fn table() {
                 })
                 .collect();
             v.sort_by(f64::total_cmp);
-            cells.push(format!("{:.4} | {:.4}–{:.4}", (v[4] + v[5]) / 2.0, v[0], v[9]));
+            let n = v.len();
+            let median = if n % 2 == 1 { v[n / 2] } else { (v[n / 2 - 1] + v[n / 2]) / 2.0 };
+            cells.push(format!("{median:.4} | {:.4}–{:.4}", v[0], v[n - 1]));
             eprintln!("f{k} {} done at {:.0} s", if rm { "RM-MEDA" } else { "NSGA-II" }, t0.elapsed().as_secs_f64());
         }
-        println!("| F{k} | {budget} | {} | {} |", cells[0], cells[1]);
+        println!("| F{k} | {budget} | {} | {} | {seeds} seeds", cells[0], cells[1]);
     }
     eprintln!("total {:.0} s", t0.elapsed().as_secs_f64());
 }

@@ -5,7 +5,13 @@
 //! (tables over travel × rack, smooth interpolation); the vehicle model only calls
 //! [`CornerKinematics::state`] and reads [`AxleCompliance`]. Positions are in body axes
 //! (ISO 8855, origin as in the vehicle file), left corner; the model mirrors for the right
-//! unless the axle is asymmetric.
+//! unless the axle is asymmetric. `AxleCharacteristics::corner(Side::Right)` returns the right
+//! corner already in right-side body coordinates (y < 0, mirrored or asymmetric), so a model may
+//! use either way but must not mirror that one again.
+//!
+//! Rack travel `s` (m) is the rack's displacement towards −y (right), the sign of
+//! `Steering::rack_gain`: a positive steering-wheel angle (left) gives s > 0 and steers both
+//! wheels left.
 
 use crate::Result;
 use serde::{Deserialize, Serialize};
@@ -37,12 +43,16 @@ pub struct CornerState {
     /// Contact patch centre (m): where the wheel plane meets the ground plane of the body at rest.
     pub contact_patch: [f64; 3],
     /// d contact_patch / d z: its x and y parts carry the anti-dive/anti-squat and roll-centre
-    /// (jacking) coupling between tyre forces and travel.
+    /// (jacking) coupling between tyre forces and travel. Precisely: the velocity per unit travel
+    /// of the wheel-carrier point at the contact patch, the virtual-work Jacobian of a force
+    /// applied there (it differs from the rate of the geometric contact point by the tyre rolling
+    /// across its tread as the camber changes, which transmits no force).
     pub d_contact_patch: [f64; 3],
     /// Toe angle (rad, positive = wheel front turned towards the centre plane), including steer.
     pub toe: f64,
-    /// Road-wheel steer angle about body z (rad, positive = wheel points left). For the left
-    /// corner steer = −toe + static terms; given separately so the model need not know the side.
+    /// Road-wheel steer angle about body z (rad, positive = wheel points left): the wheel's
+    /// heading relative to the body x axis, static toe included. Left corner steer = −toe, right
+    /// corner steer = +toe; given separately so the model need not know the side.
     pub steer: f64,
     /// Camber relative to the body (rad, negative = top inboard).
     pub camber: f64,
@@ -55,7 +65,8 @@ pub struct CornerState {
     /// Damper length (m) and motion ratio.
     pub damper_length: f64,
     pub damper_ratio: f64,
-    /// Anti-roll-bar drop-link end displacement along the link (m) and its ratio.
+    /// Anti-roll-bar drop-link end displacement along the link (m, positive up along the link,
+    /// so bump gives > 0 on either axle) and its ratio.
     pub arb_displacement: f64,
     pub arb_ratio: f64,
 }

@@ -1,5 +1,20 @@
 //! Suspension kinematics and compliance from hardpoints: McPherson strut front, trailing arm rear.
+//!
+//! - [`geometry`], [`newton`]: rigid-body poses and the Newton loop-closure solver.
+//! - [`mcpherson`], [`trailing_arm`]: one file per template (Chrono::Vehicle style).
+//! - [`corner`]: a corner's linkage plus wheel, spring, damper and ARB points → [`CornerState`].
+//! - [`compliance`]: bushings as springs, linear static equilibrium under contact-patch loads.
+//! - [`table`]: [`AxleCharacteristics`], the interpolated tables the vehicle model reads.
 
 pub mod characteristics;
+pub mod compliance;
+pub mod corner;
+pub mod geometry;
+pub mod interp;
+pub mod mcpherson;
+pub mod newton;
+pub mod table;
+pub mod trailing_arm;
 
 pub use characteristics::{Axle, AxleCompliance, CornerKinematics, CornerState, Side};
+pub use table::AxleCharacteristics;

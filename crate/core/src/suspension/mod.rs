@@ -13,6 +13,7 @@ pub mod geometry;
 pub mod interp;
 pub mod mcpherson;
 pub mod newton;
+pub mod report;
 pub mod table;
 pub mod trailing_arm;
 

@@ -40,10 +40,10 @@ pub fn default_vehicle() -> VehicleSpec {
             hardpoints: McPhersonHardpoints {
                 lca_front: [0.200, 0.370, 0.145],
                 lca_rear: [-0.250, 0.390, 0.155],
-                lca_outer: [0.010, 0.730, 0.125],
+                lca_outer: [0.010, 0.720, 0.125],
                 strut_top: [-0.060, 0.580, 0.840],
                 strut_lower: [-0.025, 0.665, 0.440],
-                tierod_inner: [-0.150, 0.350, 0.205],
+                tierod_inner: [-0.150, 0.355, 0.205],
                 tierod_outer: [-0.140, 0.700, 0.190],
                 wheel_centre: [0.000, 0.770, 0.298],
                 spindle_inner: [0.000, 0.670, 0.298],

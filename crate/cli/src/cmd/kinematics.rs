@@ -1,7 +1,10 @@
 //! `olley kinematics` and `olley compliance` (issue: suspension kinematics and compliance).
+//! Core computes in SI; this file only converts to the CLI's units (deg, deg/kN, N/mm …).
 
-use super::{input_error, CliResult};
+use super::{input_error, load_vehicle, CliError, CliResult};
 use clap::Args;
+use olley_core::suspension::report::{sweep, travels, KcPoint};
+use olley_core::suspension::{compliance, corner::Corner, Axle, Side};
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -32,10 +35,65 @@ pub struct ComplianceArgs {
     pub axle: String,
 }
 
-pub fn kinematics(_a: KinematicsArgs) -> CliResult {
-    Err(input_error("kinematics: not implemented yet"))
+fn axle(s: &str) -> Result<Axle, CliError> {
+    match s {
+        "front" => Ok(Axle::Front),
+        "rear" => Ok(Axle::Rear),
+        _ => Err(input_error(format!("--axle: expected front or rear, got '{s}'"))),
+    }
 }
 
-pub fn compliance(_a: ComplianceArgs) -> CliResult {
-    Err(input_error("compliance: not implemented yet"))
+/// The CSV header: the issue's exact leading columns, then the extra ones.
+pub const HEADER: &str = "wheel_travel_m,camber_deg,toe_deg,caster_deg,kingpin_deg,scrub_radius_m,trail_m,half_track_change_m,wheelbase_change_m,spring_motion_ratio,damper_motion_ratio,arb_motion_ratio,wheel_rate_n_per_m,roll_centre_height_m,anti_pct,anti_drive_pct,bump_steer_deg_per_m,camber_gain_deg_per_m,fvic_y_m,fvic_z_m,svic_x_m,svic_z_m,steer_deg,spring_length_m,damper_length_m,spring_force_n,rack_m";
+
+fn row(p: &KcPoint) -> String {
+    let d = f64::to_degrees;
+    let v = [
+        p.wheel_travel, d(p.camber), d(p.toe), d(p.caster), d(p.kingpin), p.scrub_radius, p.trail,
+        p.half_track_change, p.wheelbase_change, p.spring_motion_ratio, p.damper_motion_ratio,
+        p.arb_motion_ratio, p.wheel_rate, p.roll_centre_height, p.anti_pct, p.anti_drive_pct,
+        d(p.bump_steer), d(p.camber_gain), p.fvic_y, p.fvic_z, p.svic_x, p.svic_z, d(p.steer),
+        p.spring_length, p.damper_length, p.spring_force, p.rack,
+    ];
+    v.iter().map(|x| format!("{x:.6}")).collect::<Vec<_>>().join(",")
+}
+
+pub fn kinematics(a: KinematicsArgs) -> CliResult {
+    let ax = axle(&a.axle)?;
+    let spec = load_vehicle(a.vehicle.as_deref())?;
+    let zs = travels(a.from, a.to, a.step)?;
+    let points = sweep(&spec, ax, Side::Left, &zs, a.rack)?;
+    let mut out = String::with_capacity(200 * (points.len() + 1));
+    out.push_str(HEADER);
+    out.push('\n');
+    for p in &points {
+        out.push_str(&row(p));
+        out.push('\n');
+    }
+    print!("{out}");
+    Ok(())
+}
+
+pub fn compliance(a: ComplianceArgs) -> CliResult {
+    let ax = axle(&a.axle)?;
+    let spec = load_vehicle(a.vehicle.as_deref())?;
+    let corner = Corner::from_spec(&spec, ax, Side::Left)?;
+    let c = compliance::corner_compliance(&spec, &corner)?;
+    let deg_per_kn = |x: f64| x.to_degrees() * 1e3;
+    let q = |value: f64, unit: &str| serde_json::json!({ "value": value, "unit": unit });
+    let json = serde_json::json!({
+        "axle": a.axle,
+        "side": "left",
+        "conditions": "design position, wheel travel held, unit loads at the contact patch; Fy towards +y (outboard on the left wheel), Fx forward, Mz about +z",
+        "toe_per_fy": q(deg_per_kn(c.toe_per_fy), "deg/kN"),
+        "camber_per_fy": q(deg_per_kn(c.camber_per_fy), "deg/kN"),
+        "toe_per_fx": q(deg_per_kn(c.toe_per_fx), "deg/kN"),
+        "toe_per_mz": q(deg_per_kn(c.toe_per_mz), "deg/(kN*m)"),
+        "camber_per_mz": q(deg_per_kn(c.camber_per_mz), "deg/(kN*m)"),
+        "lateral_stiffness": q(c.lateral_stiffness * 1e-3, "N/mm"),
+        "longitudinal_stiffness": q(c.longitudinal_stiffness * 1e-3, "N/mm"),
+    });
+    let s = serde_json::to_string_pretty(&json).map_err(|e| CliError::Io(e.to_string()))?;
+    println!("{s}");
+    Ok(())
 }

@@ -14,6 +14,8 @@ pub mod interp;
 pub mod mcpherson;
 pub mod newton;
 pub mod report;
+pub mod roll;
+pub mod steering;
 pub mod table;
 pub mod trailing_arm;
 

@@ -1,7 +1,13 @@
-// Page entry. The foundation skeleton only starts the engine and shows which one runs; the app
-// (web/src/ui) builds the real UI on `engine.call(...)`.
+// Page entry: start the solver worker (foundation: web/src/worker), show which engine runs,
+// then build the app (web/src/ui) on the engine's typed `call`.
+import './style.css';
 import { startEngine } from './worker/client';
 import { showEngine } from './worker/indicator';
+import { startApp } from './ui/app';
 
 const engine = await startEngine();
-if (engine) showEngine(engine);
+if (engine) {
+  void showEngine(engine);
+  const root = document.getElementById('app');
+  if (root) await startApp(root, engine);
+}

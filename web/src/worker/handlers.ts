@@ -3,6 +3,7 @@
 // each generation) so cancel messages get through, and then read `ctx.cancelled`.
 
 import type { Method, Progress, Req, Res, Wasm } from './protocol';
+import { appHandlers } from '../ui/worker-handlers';
 
 export interface JobContext<P> {
   wasm: Wasm;
@@ -20,6 +21,7 @@ export type Handlers = { [M in Method]: Handler<M> };
 const sleep = (ms: number) => new Promise<void>((r) => setTimeout(r, ms));
 
 export const handlers: Handlers = {
+  ...appHandlers,
   parallelCheck({ points, steps }, { wasm }) {
     const t0 = performance.now();
     const values = Array.from(wasm.parallel_check(points, steps));

@@ -38,12 +38,12 @@ pub fn default_vehicle() -> VehicleSpec {
         },
         front: FrontAxle {
             hardpoints: McPhersonHardpoints {
-                lca_front: [0.200, 0.370, 0.145],
-                lca_rear: [-0.250, 0.390, 0.155],
-                lca_outer: [0.010, 0.720, 0.125],
+                lca_front: [0.200, 0.370, 0.160],
+                lca_rear: [-0.250, 0.390, 0.170],
+                lca_outer: [0.010, 0.720, 0.140],
                 strut_top: [-0.060, 0.580, 0.840],
                 strut_lower: [-0.025, 0.665, 0.440],
-                tierod_inner: [-0.150, 0.340, 0.205],
+                tierod_inner: [-0.150, 0.345, 0.2075],
                 tierod_outer: [-0.140, 0.680, 0.190],
                 wheel_centre: [0.000, 0.770, 0.298],
                 spindle_inner: [0.000, 0.670, 0.298],

@@ -53,6 +53,7 @@ export class ResultsView implements View {
       h('div', { class: 'plot-grid' }, this.hvPlot.el, this.penPlot.el));
     state.on('results', () => {
       this.dirty = true;
+      this.count.textContent = String(state.results?.pareto.length ?? 0);
       this.highlight = [];
       if (this.visible) void this.render();
     });

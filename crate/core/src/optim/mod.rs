@@ -5,6 +5,7 @@
 //! runs an algorithm step by step (initialise, `step`, inspect, serialise/resume).
 
 pub mod constraint;
+pub mod hypervolume;
 pub mod indicators;
 pub mod nsga2;
 pub mod optimizer;
@@ -13,6 +14,7 @@ pub mod problems;
 pub mod problem;
 pub mod rm_meda;
 pub mod rng;
+pub mod sobol;
 pub mod sorting;
 
 pub use constraint::ConstraintHandling;

@@ -1,7 +1,12 @@
 //! `olley iso2631` and `olley road` (issue: ISO metrics library).
 
-use super::{input_error, CliResult};
+use super::{input_error, parse_list, CliResult};
 use clap::Args;
+use olley_core::iso::coherence::Coherence;
+use olley_core::iso::road::{RoadClass, RoadSpectrum, DEFAULT_BAND};
+use olley_core::iso::road_profile::{generate, ProfileRequest};
+use olley_core::iso::weighting::Weighting;
+use std::io::{BufWriter, Write};
 
 #[derive(Args)]
 pub struct Iso2631Args {
@@ -9,7 +14,7 @@ pub struct Iso2631Args {
     #[arg(long)]
     pub weighting: String,
     /// Comma-separated frequencies (Hz).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub freq: String,
 }
 
@@ -19,10 +24,10 @@ pub struct RoadArgs {
     #[arg(long, default_value = "C")]
     pub class: String,
     /// Profile length (m).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub length: f64,
     /// Sample spacing (m).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub spacing: f64,
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -33,14 +38,69 @@ pub struct RoadArgs {
     #[arg(long, default_value = "lz")]
     pub coherence: String,
     /// Track width (m) for the coherence function.
-    #[arg(long, default_value_t = 1.5)]
+    #[arg(long, default_value_t = 1.5, allow_hyphen_values = true)]
     pub track_width: f64,
+    /// Custom G_d(n0) in 1e-6 m³ (overrides the class value; the class still picks the lz preset).
+    #[arg(long, allow_hyphen_values = true)]
+    pub gd0: Option<f64>,
+    /// Custom waviness w (default 2).
+    #[arg(long, allow_hyphen_values = true)]
+    pub waviness: Option<f64>,
 }
 
-pub fn iso2631(_a: Iso2631Args) -> CliResult {
-    Err(input_error("iso2631: not implemented yet"))
+pub fn iso2631(a: Iso2631Args) -> CliResult {
+    let w: Weighting = a.weighting.parse()?;
+    let freqs = parse_list("--freq", &a.freq)?;
+    if let Some(f) = freqs.iter().find(|f| **f < 0.0) {
+        return Err(input_error(format!("--freq: frequencies must be ≥ 0 Hz, got {f}")));
+    }
+    let mut out = BufWriter::new(std::io::stdout().lock());
+    let io = |e: std::io::Error| super::CliError::Io(format!("cannot write output: {e}"));
+    writeln!(out, "freq_hz,magnitude,phase_deg").map_err(io)?;
+    for f in freqs {
+        writeln!(out, "{f},{:.6},{:.4}", w.magnitude(f), w.phase_deg(f)).map_err(io)?;
+    }
+    out.flush().map_err(io)
 }
 
-pub fn road(_a: RoadArgs) -> CliResult {
-    Err(input_error("road: not implemented yet"))
+pub fn road(a: RoadArgs) -> CliResult {
+    let class: RoadClass = a.class.parse()?;
+    let spectrum = match (a.gd0, a.waviness) {
+        (None, None) => RoadSpectrum::class(class),
+        (g, w) => RoadSpectrum::custom(g.map_or(class.gd_n0(), |g| g * 1e-6), w.unwrap_or(2.0))?,
+    };
+    let band = match &a.band {
+        None => DEFAULT_BAND,
+        Some(s) => match parse_list("--band", s)?.as_slice() {
+            [n1, n2] => (*n1, *n2),
+            _ => return Err(input_error(format!("--band: expected n1,n2 (cycles/m), got '{s}'"))),
+        },
+    };
+    let coherence = match a.coherence.trim().to_ascii_lowercase().as_str() {
+        "identical" => Coherence::Identical,
+        "independent" => Coherence::Independent,
+        "lz" => Coherence::lz_preset(class),
+        other => {
+            return Err(input_error(format!(
+                "--coherence: unknown '{other}' (expected identical, independent or lz)"
+            )))
+        }
+    };
+    let req = ProfileRequest {
+        spectrum,
+        band,
+        length: a.length,
+        spacing: a.spacing,
+        coherence,
+        track_width: a.track_width,
+        seed: a.seed,
+    };
+    let p = generate(&req)?;
+    let mut out = BufWriter::new(std::io::stdout().lock());
+    let io = |e: std::io::Error| super::CliError::Io(format!("cannot write output: {e}"));
+    writeln!(out, "x_m,left_m,right_m").map_err(io)?;
+    for (i, (l, r)) in p.left.iter().zip(&p.right).enumerate() {
+        writeln!(out, "{},{l:.9e},{r:.9e}", i as f64 * p.spacing).map_err(io)?;
+    }
+    out.flush().map_err(io)
 }

@@ -44,6 +44,11 @@ fn main() {
     let opts = EvalOptions::default();
     let time_mode = std::env::args().any(|a| a == "time");
     let n = 100;
+    if std::env::args().any(|a| a == "profile") {
+        // Only the whole evaluation, repeated, for `perf record`.
+        time("evaluate (linear, all metrics)", 3000, || evaluate(&spec, &opts));
+        return;
+    }
     println!("-- Vehicle::from_spec");
     time("  AxleCharacteristics::build front", n, || AxleCharacteristics::build(&spec, Axle::Front).unwrap());
     time("  AxleCharacteristics::build rear", n, || AxleCharacteristics::build(&spec, Axle::Rear).unwrap());

@@ -3,9 +3,60 @@
 //! elimination needs only adjacent-row pivoting on a Hessenberg matrix).
 //! Inputs may depend on s linearly: b(s) = b₀ + s·b₁ (road height and road rate).
 
-use nalgebra::{Complex, DMatrix};
+use super::modal::ModalForm;
+use nalgebra::{Complex, DMatrix, DVector};
 
 pub type C64 = Complex<f64>;
+
+/// (sI − A)⁻¹ in a basis T with A = T·F·T⁻¹: the real modal form (F block diagonal, O(n) per
+/// right-hand side) when it is accurate, otherwise the Hessenberg form (F = H, T = Q, O(n²)).
+pub enum Resolver {
+    Modal(ModalForm),
+    Hessenberg(Resolvent),
+}
+
+impl Resolver {
+    pub fn new(a: &DMatrix<f64>) -> Self {
+        Self::with_eigenvalues(a, &a.clone().complex_eigenvalues())
+    }
+
+    /// [`Resolver::new`] with the eigenvalues `eig` of `a` already computed.
+    pub fn with_eigenvalues(a: &DMatrix<f64>, eig: &DVector<C64>) -> Self {
+        let res = Resolvent::new(a);
+        match ModalForm::new(a, eig, &res) {
+            Some(m) => Resolver::Modal(m),
+            None => Resolver::Hessenberg(res),
+        }
+    }
+
+    pub fn dim(&self) -> usize {
+        self.basis().nrows()
+    }
+
+    /// T.
+    pub fn basis(&self) -> &DMatrix<f64> {
+        match self {
+            Resolver::Modal(m) => m.v(),
+            Resolver::Hessenberg(r) => r.q(),
+        }
+    }
+
+    /// T⁻¹·x for the columns of `x`.
+    pub fn to_basis(&self, x: &DMatrix<f64>) -> DMatrix<f64> {
+        match self {
+            Resolver::Modal(m) => crate::math::matmul(m.v_inv(), x),
+            Resolver::Hessenberg(r) => crate::math::matmul(&r.q().transpose(), x),
+        }
+    }
+
+    /// Solves (sI − F)·Y = R in place, R n × m row-major in the basis T; `mat` is scratch.
+    pub fn solve(&self, s: C64, m: usize, rhs: &mut [C64], mat: &mut Vec<C64>) {
+        match self {
+            Resolver::Modal(f) => f.solve(s, m, rhs),
+            Resolver::Hessenberg(r) => r.solve(s, m, rhs, mat),
+        }
+    }
+}
 
 /// sI − A on the Hessenberg form H = QᵀAQ: solves (sI − H)·Y = R for right-hand sides
 /// already in the Hessenberg basis (Qᵀ applied once by the caller, outside the frequency loop).
@@ -47,7 +98,7 @@ impl Resolvent {
 
 /// A prepared FRF evaluator for selected outputs and inputs.
 pub struct FrfSolver {
-    res: Resolvent,
+    res: std::sync::Arc<Resolver>,
     /// Qᵀ·b₀ and Qᵀ·b₁ per input column (n × m).
     qb0: DMatrix<f64>,
     qb1: DMatrix<f64>,
@@ -62,10 +113,12 @@ pub struct FrfSolver {
 impl FrfSolver {
     /// Prepares y(s) = C·(sI − A)⁻¹·(B₀ + s·B₁) + D₀ + s·D₁.
     pub fn new(a: &DMatrix<f64>, b0: DMatrix<f64>, b1: DMatrix<f64>, c: &DMatrix<f64>, d0: DMatrix<f64>, d1: DMatrix<f64>) -> Self {
-        let res = Resolvent::new(a);
-        let qt = res.q().transpose();
-        use crate::math::matmul;
-        let (qb0, qb1, cq) = (matmul(&qt, &b0), matmul(&qt, &b1), matmul(c, res.q()));
+        Self::with_resolver(std::sync::Arc::new(Resolver::new(a)), b0, b1, c, d0, d1)
+    }
+
+    /// [`FrfSolver::new`] with (sI − A)⁻¹ already prepared (shared with other users of A).
+    pub fn with_resolver(res: std::sync::Arc<Resolver>, b0: DMatrix<f64>, b1: DMatrix<f64>, c: &DMatrix<f64>, d0: DMatrix<f64>, d1: DMatrix<f64>) -> Self {
+        let (qb0, qb1, cq) = (res.to_basis(&b0), res.to_basis(&b1), crate::math::matmul(c, res.basis()));
         FrfSolver { res, qb0, qb1, cq, d0, d1, scratch: Default::default() }
     }
 

@@ -1,7 +1,7 @@
 //! Handling frequency responses from steering-wheel angle to yaw rate, lateral acceleration,
 //! roll angle and sideslip, and the ISO 7401 characteristic values read from them.
 
-use super::frf::{FrfSolver, C64};
+use super::frf::{FrfSolver, Resolver, C64};
 use super::linearise::{input, LinearModel};
 use super::quadrature::gauss_legendre;
 use crate::math::atan2;
@@ -20,7 +20,11 @@ pub struct HandlingFrf {
 impl HandlingFrf {
     /// The handling FRF of `lin` with linear damper coefficients `c`.
     pub fn new(lin: &LinearModel, c: &[f64; 4]) -> Self {
-        let a = lin.a(c);
+        Self::with_resolver(lin, c, std::sync::Arc::new(Resolver::new(&lin.a(c))))
+    }
+
+    /// [`HandlingFrf::new`] with the resolvent of `lin.a(c)` already prepared.
+    pub fn with_resolver(lin: &LinearModel, c: &[f64; 4], res: std::sync::Arc<Resolver>) -> Self {
         let cm = lin.c(c);
         let rows: Vec<usize> = SIGNALS.to_vec();
         let c_sel = DMatrix::from_fn(rows.len(), cm.ncols(), |i, j| cm[(rows[i], j)]);
@@ -28,7 +32,7 @@ impl HandlingFrf {
         let b1 = DMatrix::zeros(b0.nrows(), 1);
         let d0 = DMatrix::from_fn(rows.len(), 1, |i, _| lin.d[(rows[i], input::STEER)]);
         let d1 = DMatrix::zeros(rows.len(), 1);
-        HandlingFrf { solver: FrfSolver::new(&a, b0, b1, &c_sel, d0, d1), out: Default::default() }
+        HandlingFrf { solver: FrfSolver::with_resolver(res, b0, b1, &c_sel, d0, d1), out: Default::default() }
     }
 
     /// The four responses at `f` Hz (per radian of steering-wheel angle).

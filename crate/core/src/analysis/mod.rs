@@ -6,6 +6,7 @@ pub mod frf;
 pub mod half_car;
 pub mod handling_frf;
 pub mod linearise;
+pub mod modal;
 pub mod modes;
 pub mod quadrature;
 pub mod quarter_car;

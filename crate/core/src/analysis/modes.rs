@@ -2,7 +2,7 @@
 //! inverse iteration, and a label from the dominant share of kinetic energy
 //! (heave, pitch, roll, wheel travel, yaw, lateral, longitudinal, wheel spin / tyre lag).
 
-use super::frf::{Resolvent, C64};
+use super::frf::{Resolvent, Resolver, C64};
 use crate::vehicle::model::{ix, Vehicle};
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
@@ -29,14 +29,25 @@ pub fn modes(veh: &Vehicle, a: &DMatrix<f64>, states: &[usize]) -> Vec<Mode> {
 
 /// [`modes`] with the eigenvalues `eig` of `a` already computed.
 pub fn modes_of(veh: &Vehicle, a: &DMatrix<f64>, eig: &DVector<C64>, states: &[usize]) -> Vec<Mode> {
-    let res = Resolvent::new(a);
+    modes_with(veh, &Resolver::Hessenberg(Resolvent::new(a)), eig, states)
+}
+
+/// [`modes_of`] with the resolvent of A already prepared: the modal form's eigenvectors when it
+/// has them, else inverse iteration on the Hessenberg form.
+pub fn modes_with(veh: &Vehicle, res: &Resolver, eig: &DVector<C64>, states: &[usize]) -> Vec<Mode> {
     let mut out = Vec::new();
     let mut mat = Vec::new();
     for lam in eig.iter() {
         if lam.im < -1e-9 || !lam.re.is_finite() || !lam.im.is_finite() {
             continue;
         }
-        let v = eigenvector(&res, *lam, &mut mat);
+        let v = match res {
+            Resolver::Modal(m) => m
+                .eigenvector(*lam)
+                .or_else(|| m.eigenvector(lam.conj()).map(|v| v.map(|z| z.conj())))
+                .unwrap_or_else(|| DVector::from_element(res.dim(), C64::new(0.0, 0.0))),
+            Resolver::Hessenberg(h) => eigenvector(h, *lam, &mut mat),
+        };
         let label = label(veh, &v, *lam, states);
         let mag = crate::math::cabs(*lam);
         out.push(Mode {

@@ -1,15 +1,17 @@
 //! The frequency nodes of the ride integration, prepared once per design so that every damper
 //! iteration costs only a 4 × 4 solve per node.
 //!
-//! A linear damper cᵢ adds a rank-one term to the damper-free model: A(c) = A₀ + U·D·Eᵀ with
-//! D = diag(c), uᵢ the only non-zero column of ∂A/∂cᵢ and Eᵀ picking the four travel rates;
-//! likewise C(c) = C₀ + G_d·U·D·Eᵀ. By the Woodbury identity, with X₀ = (sI − A₀)⁻¹·B and
-//! Y = (sI − A₀)⁻¹·U at each node, the travel rates z = Eᵀx solve the 4 × 4 system
+//! A linear damper cᵢ adds a rank-one term to the damper-free model: A(c) = A(0) + U·diag(c)·Eᵀ
+//! with uᵢ the only non-zero column of ∂A/∂cᵢ and Eᵀ picking the four travel rates; likewise
+//! C(c) = C(0) + G_d·U·diag(c)·Eᵀ. The nodes are solved once for a base model A₀ = A(c₀), C₀ =
+//! C(c₀) (the small-amplitude coefficients, whose resolvent the handling FRF and the modes share),
+//! so A(c) = A₀ + U·D·Eᵀ with D = diag(c − c₀). By the Woodbury identity, with X₀ = (sI − A₀)⁻¹·B
+//! and Y = (sI − A₀)⁻¹·U at each node, the travel rates z = Eᵀx solve the 4 × 4 system
 //! (I − EᵀY·D)·z = EᵀX₀, and x = X₀ + Y·D·z, y = C₀·x + G_d·U·D·z + D_in (exact, no
 //! approximation). The four road inputs are first mixed into the two independent ones of
 //! [`super::ride_spectrum`] (a, b), so B has two columns per node.
 
-use super::frf::{Resolvent, C64};
+use super::frf::{Resolver, C64};
 use super::linearise::{input, LinearModel};
 use super::quadrature::log_gauss_legendre;
 use super::ride_spectrum::{RideSetup, ROWS};
@@ -48,8 +50,10 @@ struct Node {
 pub struct RideNodes {
     n: usize,
     nodes: Vec<Node>,
-    /// [X₀ Y] of every node in the Hessenberg basis, n × NC row-major per node.
+    /// [X₀ Y] of every node in the resolvent's basis, n × NC row-major per node.
     x: Vec<C64>,
+    /// Base damper coefficients c₀.
+    c0: [f64; 4],
     /// C₀·Q for [`ROWS`] (NR × n, row-major) and G_d·U (NR × 4).
     cq: Vec<f64>,
     gdu: DMatrix<f64>,
@@ -61,19 +65,19 @@ fn rate_col(lin: &LinearModel, i: usize) -> Option<usize> {
 }
 
 impl RideNodes {
-    /// Solves the damper-free model at every node of the ride band of `setup`.
-    pub fn new(lin: &LinearModel, veh: &Vehicle, setup: &RideSetup) -> Self {
+    /// Solves the model with base damper coefficients `c_base` at every node of the ride band of
+    /// `setup`; `res` is the resolvent of `lin.a(c_base)`.
+    pub fn new(lin: &LinearModel, veh: &Vehicle, setup: &RideSetup, res: &Resolver, c_base: &[f64; 4]) -> Self {
         let n = lin.a0.nrows();
-        let res = Resolvent::new(&lin.a0);
-        let q = res.q();
-        let qt = q.transpose();
+        let q = res.basis();
         let cols: [Option<usize>; 4] = std::array::from_fn(|i| rate_col(lin, i));
         let u = DMatrix::from_fn(n, 4, |r, i| cols[i].map_or(0.0, |c| lin.a_damper[i][(r, c)]));
-        let qb0 = matmul(&qt, &lin.b.columns(input::ROAD, 4).into_owned());
-        let qb1 = matmul(&qt, &lin.b.columns(input::ROAD_RATE, 4).into_owned());
-        let qu = matmul(&qt, &u);
+        let qb0 = res.to_basis(&lin.b.columns(input::ROAD, 4).into_owned());
+        let qb1 = res.to_basis(&lin.b.columns(input::ROAD_RATE, 4).into_owned());
+        let qu = res.to_basis(&u);
         let eq = DMatrix::from_fn(4, n, |i, l| cols[i].map_or(0.0, |c| q[(c, l)]));
-        let c0 = DMatrix::from_fn(NR, n, |r, j| lin.c0[(ROWS[r], j)]);
+        let c_lin = lin.c(c_base);
+        let c0 = DMatrix::from_fn(NR, n, |r, j| c_lin[(ROWS[r], j)]);
         let gd = DMatrix::from_fn(NR, n, |r, j| lin.gd[(ROWS[r], j)]);
         let cq = matmul(&c0, q);
         let gdu = matmul(&gd, &u);
@@ -138,11 +142,12 @@ impl RideNodes {
             nodes.push(Node { wg, wd, wk, p, z0, ydv0, qdv, dmix });
         }
         let cq = (0..NR * n).map(|k| cq[(k / n, k % n)]).collect();
-        RideNodes { n, nodes, x, cq, gdu }
+        RideNodes { n, nodes, x, c0: *c_base, cq, gdu }
     }
 
     /// Mean squares of the four damper velocities with linear coefficients `c`.
     pub fn damper_velocity_mean_squares(&self, c: &[f64; 4]) -> [f64; 4] {
+        let c = &self.offsets(c);
         let mut acc = [0.0; 4];
         for node in &self.nodes {
             let dz = scaled_rates(node, c);
@@ -162,6 +167,7 @@ impl RideNodes {
     /// Mean squares of every row of [`ROWS`] with linear coefficients `c`, the Wd/Wk weighted
     /// seat accelerations in rows 0–2.
     pub fn mean_squares(&self, c: &[f64; 4]) -> [f64; NR] {
+        let c = &self.offsets(c);
         let n = self.n;
         let mut acc = [0.0; NR];
         let mut xk = vec![[ZERO; 2]; n];
@@ -196,6 +202,13 @@ impl RideNodes {
             }
         }
         acc
+    }
+}
+
+impl RideNodes {
+    /// c − c₀, the diagonal of D.
+    fn offsets(&self, c: &[f64; 4]) -> [f64; 4] {
+        std::array::from_fn(|i| c[i] - self.c0[i])
     }
 }
 

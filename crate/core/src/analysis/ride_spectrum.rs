@@ -7,6 +7,7 @@
 //! reuses one solve per frequency node of the damper-free model ([`super::ride_nodes`]).
 
 use super::equivalent_damping::equivalent_coefficient;
+use super::frf::Resolver;
 use super::linearise::LinearModel;
 use super::ride_nodes::RideNodes;
 use crate::iso::road::TwoTrack;
@@ -54,8 +55,15 @@ const MAX_ITERATIONS: usize = 40;
 
 /// Ride RMS values with the dampers statistically linearised (iterated to 0.01 % on c_eq).
 pub fn ride(lin: &LinearModel, veh: &Vehicle, dampers: &[PiecewiseDamper; 4], setup: &RideSetup) -> RideResult {
-    let model = RideNodes::new(lin, veh, setup);
+    let c: [f64; 4] = std::array::from_fn(|i| equivalent_coefficient(&dampers[i], 0.0));
+    ride_with(lin, veh, dampers, setup, &Resolver::new(&lin.a(&c)))
+}
+
+/// [`ride`] with the resolvent of `lin.a(c)` already prepared, c the dampers' small-amplitude
+/// coefficients (the iteration's start).
+pub fn ride_with(lin: &LinearModel, veh: &Vehicle, dampers: &[PiecewiseDamper; 4], setup: &RideSetup, res: &Resolver) -> RideResult {
     let mut c: [f64; 4] = std::array::from_fn(|i| equivalent_coefficient(&dampers[i], 0.0));
+    let model = RideNodes::new(lin, veh, setup, res, &c);
     for _ in 0..MAX_ITERATIONS {
         let ms = model.damper_velocity_mean_squares(&c);
         let next: [f64; 4] = std::array::from_fn(|i| equivalent_coefficient(&dampers[i], ms[i].max(0.0).sqrt()));

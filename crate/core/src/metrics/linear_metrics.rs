@@ -5,14 +5,16 @@ use super::resolve::{phase_id, PhaseSignal};
 use super::ride_rates::half_car;
 use crate::analysis::handling_frf::{phase_deg, yaw_peak_on, HandlingFrf, HandlingGrid};
 use crate::analysis::linearise::linearise;
-use crate::analysis::modes::modes_of;
-use crate::analysis::ride_spectrum::{ride, RideResult, RideSetup};
+use crate::analysis::frf::Resolver;
+use crate::analysis::modes::modes_with;
+use crate::analysis::ride_spectrum::{ride_with, RideResult, RideSetup};
 use crate::analysis::equivalent_damping::equivalent_coefficient;
 use crate::iso::characteristic::{fit_second_order, FitModel, SampledFrf};
 use crate::vehicle::model::G;
 use crate::vehicle::Vehicle;
 use crate::{OlleyError, Result};
 use std::collections::BTreeMap;
+use std::sync::Arc;
 
 const RAD2DEG: f64 = 180.0 / std::f64::consts::PI;
 
@@ -75,21 +77,23 @@ pub fn yaw_fit_metrics(freq: Vec<f64>, h: Vec<nalgebra::Complex<f64>>, m: &mut B
 }
 
 /// Modal bounce and pitch frequencies of the linearised model with the small-amplitude damper
-/// coefficients (returned); an unstable straight run is an invalid design.
-pub fn modal_metrics(veh: &Vehicle, lin: &crate::analysis::linearise::LinearModel, m: &mut BTreeMap<String, f64>) -> Result<[f64; 4]> {
+/// coefficients; returns those coefficients and the resolvent of that A (shared by the handling
+/// FRF and the ride). An unstable straight run is an invalid design.
+pub fn modal_metrics(veh: &Vehicle, lin: &crate::analysis::linearise::LinearModel, m: &mut BTreeMap<String, f64>) -> Result<([f64; 4], Arc<Resolver>)> {
     let c_small: [f64; 4] = std::array::from_fn(|i| equivalent_coefficient(&veh.corners[i].damper, 0.0));
     let a_small = lin.a(&c_small);
     let eig = a_small.clone().complex_eigenvalues();
     if let Some(bad) = eig.iter().find(|l| l.re > 1e-6) {
         return Err(OlleyError::invalid_design(format!("unstable straight running (eigenvalue {:.3}{:+.3}i)", bad.re, bad.im)));
     }
-    let ms = modes_of(veh, &a_small, &eig, &lin.states);
+    let res = Arc::new(Resolver::with_eigenvalues(&a_small, &eig));
+    let ms = modes_with(veh, &res, &eig, &lin.states);
     for (label, id) in [("bounce", "modal_bounce_frequency_hz"), ("pitch", "modal_pitch_frequency_hz")] {
         if let Some(md) = ms.iter().find(|md| md.label == label && md.frequency_hz > 0.0) {
             m.insert(id.into(), md.frequency_hz);
         }
     }
-    Ok(c_small)
+    Ok((c_small, res))
 }
 
 /// Upper frequency of the second-order yaw fit (Hz).
@@ -100,10 +104,10 @@ pub fn linear_metrics(veh: &mut Vehicle, opts: &EvalOptions) -> Result<BTreeMap<
     let lin = linearise(veh, opts.speed)?;
     let mut m = BTreeMap::new();
     half_car_metrics(veh, &mut m)?;
-    let c_small = modal_metrics(veh, &lin, &mut m)?;
+    let (c_small, res) = modal_metrics(veh, &lin, &mut m)?;
     let dampers: [_; 4] = std::array::from_fn(|i| veh.corners[i].damper.clone());
     // Handling.
-    let frf = HandlingFrf::new(&lin, &c_small);
+    let frf = HandlingFrf::with_resolver(&lin, &c_small, res.clone());
     let h0 = frf.eval(0.0);
     let g0 = crate::math::cabs(h0[0]);
     m.insert("static_yaw_gain".into(), g0);
@@ -142,7 +146,7 @@ pub fn linear_metrics(veh: &mut Vehicle, opts: &EvalOptions) -> Result<BTreeMap<
         band: (opts.road.band[0], opts.road.band[1]),
         per_octave: opts.panels_per_octave.max(1),
     };
-    let r = ride(&lin, veh, &dampers, &setup);
+    let r = ride_with(&lin, veh, &dampers, &setup, &res);
     // Gaussian response: 3σ extremes.
     let min_load = std::array::from_fn(|i| veh.corners[i].static_load - 3.0 * r.tyre_load_rms[i]);
     let max_compression = std::array::from_fn(|i| 3.0 * r.spring_rms[i]);

@@ -49,7 +49,7 @@ pub struct RideResult {
 }
 
 /// Relative change of c_eq at which the statistical linearisation stops, and its iteration cap
-/// (the fixed point contracts by ≈ 0.15 per iteration on the default car).
+/// (the plain fixed point contracts by ≈ 0.15 per iteration on the default car).
 const TOLERANCE: f64 = 1e-4;
 const MAX_ITERATIONS: usize = 40;
 
@@ -62,17 +62,13 @@ pub fn ride(lin: &LinearModel, veh: &Vehicle, dampers: &[PiecewiseDamper; 4], se
 /// [`ride`] with the resolvent of `lin.a(c)` already prepared, c the dampers' small-amplitude
 /// coefficients (the iteration's start).
 pub fn ride_with(lin: &LinearModel, veh: &Vehicle, dampers: &[PiecewiseDamper; 4], setup: &RideSetup, res: &Resolver) -> RideResult {
-    let mut c: [f64; 4] = std::array::from_fn(|i| equivalent_coefficient(&dampers[i], 0.0));
-    let model = RideNodes::new(lin, veh, setup, res, &c);
-    for _ in 0..MAX_ITERATIONS {
-        let ms = model.damper_velocity_mean_squares(&c);
-        let next: [f64; 4] = std::array::from_fn(|i| equivalent_coefficient(&dampers[i], ms[i].max(0.0).sqrt()));
-        let change = (0..4).map(|i| ((next[i] - c[i]) / c[i].max(1.0)).abs()).fold(0.0, f64::max);
-        c = next;
-        if change < TOLERANCE {
-            break;
-        }
-    }
+    let start: [f64; 4] = std::array::from_fn(|i| equivalent_coefficient(&dampers[i], 0.0));
+    let model = RideNodes::new(lin, veh, setup, res, &start);
+    let g = |c: &[f64; 4]| -> [f64; 4] {
+        let ms = model.damper_velocity_mean_squares(c);
+        std::array::from_fn(|i| equivalent_coefficient(&dampers[i], ms[i].max(0.0).sqrt()))
+    };
+    let c = fixed_point(g, start);
     let ms = model.mean_squares(&c);
     let rt = |k: usize| ms[k].max(0.0).sqrt();
     RideResult {
@@ -82,5 +78,84 @@ pub fn ride_with(lin: &LinearModel, veh: &Vehicle, dampers: &[PiecewiseDamper; 4
         damper_vel_rms: [rt(11), rt(12), rt(13), rt(14)],
         axle_acc_rms: [rt(15), rt(16)],
         damper_coeff: c,
+    }
+}
+
+/// The fixed point c = g(c) of the statistical linearisation by Anderson acceleration (Walker &
+/// Ni 2011, "Anderson acceleration for fixed-point iterations", SIAM J. Numer. Anal. 49): with the
+/// residuals rₖ = g(cₖ) − cₖ of the last few iterates, γ minimises ‖rₖ − ΔR·γ‖₂ and
+/// cₖ₊₁ = g(cₖ) − ΔG·γ (ΔR, ΔG: differences of consecutive residuals and images). Superlinear
+/// where the plain iteration contracts linearly; a plain step when the least-squares problem is
+/// singular or the step leaves c > 0. Stops, as the plain iteration does, at the first g(c) within
+/// [`TOLERANCE`] of c and returns that g(c).
+fn fixed_point(g: impl Fn(&[f64; 4]) -> [f64; 4], start: [f64; 4]) -> [f64; 4] {
+    let mut c = start;
+    let mut hist: Vec<([f64; 4], [f64; 4])> = Vec::with_capacity(DEPTH + 1);
+    for _ in 0..MAX_ITERATIONS {
+        let next = g(&c);
+        let change = (0..4).map(|i| ((next[i] - c[i]) / c[i].max(1.0)).abs()).fold(0.0, f64::max);
+        if change < TOLERANCE {
+            return next;
+        }
+        let r: [f64; 4] = std::array::from_fn(|i| next[i] - c[i]);
+        if hist.len() > DEPTH {
+            hist.remove(0);
+        }
+        hist.push((next, r));
+        c = anderson_step(&hist).unwrap_or(next);
+    }
+    g(&c)
+}
+
+/// Previous iterates kept by [`fixed_point`].
+const DEPTH: usize = 3;
+
+/// g(cₖ) − ΔG·γ from the history of (g(cⱼ), rⱼ), newest last; `None` when it cannot be formed.
+fn anderson_step(hist: &[([f64; 4], [f64; 4])]) -> Option<[f64; 4]> {
+    let m = hist.len().checked_sub(1).filter(|&m| m > 0)?;
+    let (gk, rk) = hist[m];
+    let dr = nalgebra::DMatrix::from_fn(4, m, |i, j| hist[j + 1].1[i] - hist[j].1[i]);
+    let rhs = nalgebra::DMatrix::from_fn(4, 1, |i, _| rk[i]);
+    let drt = dr.transpose();
+    let gamma = crate::math::matmul(&drt, &dr).lu().solve(&crate::math::matmul(&drt, &rhs))?;
+    let c: [f64; 4] = std::array::from_fn(|i| gk[i] - (0..m).map(|j| (hist[j + 1].0[i] - hist[j].0[i]) * gamma[j]).sum::<f64>());
+    c.iter().all(|x| x.is_finite() && *x > 0.0).then_some(c)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+    fn the_accelerated_fixed_point_solves_the_plain_iteration_sooner() {
+        // A coupled, nonlinear contraction like the damper iteration: c = 1000 + 0.3·c_other +
+        // 200·sqrt(c/1000); the plain iteration's limit is the reference.
+        let calls = std::cell::Cell::new(0);
+        let g = |c: &[f64; 4]| -> [f64; 4] {
+            calls.set(calls.get() + 1);
+            std::array::from_fn(|i| 1000.0 + 0.3 * c[3 - i] + 200.0 * (c[i] / 1000.0).sqrt())
+        };
+        let first = [2900.0, 2500.0, 2000.0, 1800.0];
+        let (mut plain, mut plain_calls) = (first, 0);
+        loop {
+            let next = g(&plain);
+            plain_calls += 1;
+            let change = (0..4).map(|i| ((next[i] - plain[i]) / plain[i]).abs()).fold(0.0, f64::max);
+            plain = next;
+            if change < TOLERANCE {
+                break;
+            }
+        }
+        let mut exact = plain;
+        for _ in 0..200 {
+            exact = g(&exact);
+        }
+        calls.set(0);
+        let c = fixed_point(g, first);
+        for i in 0..4 {
+            assert!((c[i] - exact[i]).abs() < 1e-5 * exact[i], "{c:?} vs {exact:?}");
+        }
+        assert!(calls.get() < plain_calls, "{} evaluations, plain {plain_calls}", calls.get());
     }
 }

@@ -19,14 +19,21 @@ fn linear_tyres(c_alpha: f64, c_kappa: f64) -> [Box<dyn crate::tyre::TyreForceMo
 
 /// Bicycle-model yaw-rate and lateral-acceleration FRFs per steering-wheel angle.
 fn bicycle(m: f64, iz: f64, a: f64, b: f64, cf: f64, cr: f64, v: f64, ratio: f64, f: f64) -> (C64, C64) {
+    bicycle_with_trail(m, iz, a, b, cf, cr, v, ratio, f, 0.0)
+}
+
+/// The bicycle model whose front tyres carry an aligning moment Mz = −t·Fy (pneumatic trail t):
+/// the front force's yaw moment arm is a − t.
+fn bicycle_with_trail(m: f64, iz: f64, a: f64, b: f64, cf: f64, cr: f64, v: f64, ratio: f64, f: f64, t: f64) -> (C64, C64) {
     let s = C64::new(0.0, 2.0 * std::f64::consts::PI * f);
+    let at = a - t;
     // [s + (cf+cr)/(mV), 1 + (a cf − b cr)/(mV²)] [β] = [cf/(mV)] δ
-    // [(a cf − b cr)/Iz, s + (a² cf + b² cr)/(Iz V)] [r] = [a cf/Iz] δ
+    // [((a−t) cf − b cr)/Iz, s + ((a−t) a cf + b² cr)/(Iz V)] [r] = [(a−t) cf/Iz] δ
     let m11 = s + (cf + cr) / (m * v);
     let m12 = C64::new(1.0 + (a * cf - b * cr) / (m * v * v), 0.0);
-    let m21 = C64::new((a * cf - b * cr) / iz, 0.0);
-    let m22 = s + (a * a * cf + b * b * cr) / (iz * v);
-    let (r1, r2) = (cf / (m * v), a * cf / iz);
+    let m21 = C64::new((at * cf - b * cr) / iz, 0.0);
+    let m22 = s + (at * a * cf + b * b * cr) / (iz * v);
+    let (r1, r2) = (cf / (m * v), at * cf / iz);
     let det = m11 * m22 - m12 * m21;
     let beta = (r1 * m22 - m12 * r2) / det;
     let r = (m11 * r2 - m21 * r1) / det;
@@ -35,7 +42,15 @@ fn bicycle(m: f64, iz: f64, a: f64, b: f64, cf: f64, cr: f64, v: f64, ratio: f64
 }
 
 fn check_bicycle(spec: &VehicleSpec, c_alpha: f64, v: f64) -> (f64, f64) {
-    let mut veh = Vehicle::new(spec, Parts::ideal(spec, 0.0, 0.0, linear_tyres(c_alpha, 1e5))).unwrap();
+    check_bicycle_with(spec, linear_tyres(c_alpha, 1e5), v, |_| (2.0 * c_alpha, 0.0))
+}
+
+/// Worst relative gain and phase errors (0–3 Hz) of the yaw-rate and lateral-acceleration FRFs
+/// of the assembled car against the bicycle model whose front axle cornering stiffness and
+/// trail `front(k_ss)` returns for the car's steering stiffness at the road wheels k_ss.
+fn check_bicycle_with(spec: &VehicleSpec, tyres: [Box<dyn crate::tyre::TyreForceModel>; 4], v: f64, front: impl Fn(f64) -> (f64, f64)) -> (f64, f64) {
+    let c_rear = tyres[2].forces(&crate::tyre::TyreInput { fz: 3000.0, kappa: 0.0, alpha: 1e-3, gamma: 0.0, vx: v }).fy.abs() * 2e3;
+    let mut veh = Vehicle::new(spec, Parts::ideal(spec, 0.0, 0.0, tyres)).unwrap();
     let lin = linearise(&mut veh, v).unwrap();
     let c: [f64; 4] = [1500.0; 4];
     let frf = HandlingFrf::new(&lin, &c);
@@ -49,11 +64,13 @@ fn check_bicycle(spec: &VehicleSpec, c_alpha: f64, v: f64) -> (f64, f64) {
     let a = veh.corners[0].design_position().x - cg.x;
     let b = cg.x - veh.corners[2].design_position().x;
     let ratio = veh.steering_ratio().unwrap();
+    let k_ss = spec.steering.column_stiffness.map_or(f64::INFINITY, |k| k * ratio * ratio);
+    let (cf, trail) = front(k_ss);
     let (mut worst_gain, mut worst_phase) = (0.0f64, 0.0f64);
     for i in 0..=60 {
         let f = 0.05 * i as f64;
         let h = frf.eval(f);
-        let (br, bay) = bicycle(veh.total_mass, iz, a, b, 2.0 * c_alpha, 2.0 * c_alpha, v, ratio, f);
+        let (br, bay) = bicycle_with_trail(veh.total_mass, iz, a, b, cf, c_rear, v, ratio, f, trail);
         for (got, want) in [(h[0], br), (h[1], bay)] {
             worst_gain = worst_gain.max((got.norm() / want.norm() - 1.0).abs());
             worst_phase = worst_phase.max((got / want).arg().to_degrees().abs());
@@ -68,6 +85,7 @@ fn stiff_roll(mut s: VehicleSpec) -> VehicleSpec {
     s.rear.anti_roll_bar.torsional_stiffness = 2e6;
     s.front.wheel.tyre.vertical_stiffness = 2e7;
     s.rear.wheel.tyre.vertical_stiffness = 2e7;
+    s.steering.column_stiffness = None;
     for st in [&mut s.front.static_toe, &mut s.rear.static_toe, &mut s.front.static_camber, &mut s.rear.static_camber] {
         *st = 0.0;
     }
@@ -95,6 +113,33 @@ fn yaw_and_lateral_acceleration_frfs_match_the_bicycle_model() {
         let (g, p) = check_bicycle(spec, c_alpha, v);
         println!("{name}: worst gain error {:.3} %, worst phase error {:.3} deg (0-3 Hz)", 100.0 * g, p);
         assert!(g < 0.02 && p < 2.0, "{name}: {g} {p}");
+    }
+}
+
+/// Steering compliance: front tyres with pneumatic trail t push the rack against the column
+/// (stiffness k_ss = k_c·i² at the road wheels), so the front axle acts with the effective
+/// cornering stiffness C_f/(1 + C_f·t/k_ss) (Gillespie 1992, ch. 6), and its aligning moment
+/// shortens the yaw moment arm to a − t.
+#[test]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn steering_compliance_matches_the_bicycle_with_effective_front_cornering_stiffness() {
+    let (c_alpha, trail) = (60e3, 0.04);
+    let tyres = || -> [Box<dyn crate::tyre::TyreForceModel>; 4] {
+        std::array::from_fn(|i| {
+            let t = LinearTyre::new(c_alpha, 1e5, 0.0, 0.0).unwrap().with_trail(if i < 2 { trail } else { 0.0 }).unwrap();
+            Box::new(t) as Box<dyn crate::tyre::TyreForceModel>
+        })
+    };
+    for (k_c, v) in [(80.0, 80.0 / 3.6), (150.0, 120.0 / 3.6), (40.0, 60.0 / 3.6)] {
+        let mut spec = stiff_roll(default_vehicle());
+        spec.steering.column_stiffness = Some(k_c);
+        let effective = |k_ss: f64| (2.0 * c_alpha / (1.0 + 2.0 * c_alpha * trail / k_ss), trail);
+        let (g, p) = check_bicycle_with(&spec, tyres(), v, effective);
+        println!("k_c {k_c} N·m/rad, {:.0} km/h: worst gain error {:.3} %, phase {:.3} deg", 3.6 * v, 100.0 * g, p);
+        assert!(g < 0.02 && p < 2.0, "k_c {k_c}: {g} {p}");
+        // The compliance is large against the tolerance: the rigid-steering bicycle misses.
+        let (g_rigid, p_rigid) = check_bicycle_with(&spec, tyres(), v, |_| (2.0 * c_alpha, trail));
+        assert!(g_rigid > 0.05 || p_rigid > 5.0, "k_c {k_c}: compliance too small to test ({g_rigid}, {p_rigid})");
     }
 }
 

@@ -85,8 +85,10 @@ pub fn default_vehicle() -> VehicleSpec {
             },
             right: None,
             bushings: TrailingArmBushings {
-                arm_pivot_inner: bushing(3.0e6, 1.0e6, 1000.0, 60.0),
-                arm_pivot_outer: bushing(3.0e6, 1.0e6, 1000.0, 60.0),
+                // Radially stiff pivots (6 kN/mm): a trailing arm's lateral-force compliance steer
+                // is toe-out of the loaded wheel (oversteer), kept to 0.065 deg/kN.
+                arm_pivot_inner: bushing(6.0e6, 1.0e6, 1000.0, 60.0),
+                arm_pivot_outer: bushing(6.0e6, 1.0e6, 1000.0, 60.0),
             },
             spring: Spring {
                 rate: 30e3,
@@ -100,7 +102,11 @@ pub fn default_vehicle() -> VehicleSpec {
             static_camber: (-1.0f64).to_radians(),
         },
         // 54 mm of rack per steering-wheel turn, about 15:1 overall with a 0.14 m steering arm.
-        steering: Steering { rack_gain: 0.0086, rack_limit: 0.075 },
+        // Steering system 60 N·m/rad (1.05 N·m/deg) at the steering wheel with the wheel held: an
+        // EPS torsion bar (≈ 2 N·m/deg, little assist on centre at road speed) in series with the
+        // intermediate shaft, rack mounts and tie rods (≈ 2 N·m/deg); ≈ 245 N·m/deg at the road
+        // wheels. It gives most of the car's 1.8 deg/g understeer, as in production cars.
+        steering: Steering { rack_gain: 0.0086, rack_limit: 0.075, column_stiffness: Some(60.0) },
         driveline: Driveline { driven_axle: DrivenAxle::Front, speed_controller_gain: 2000.0 },
         seat: Seat { driver: [-1.250, 0.370, 0.500] },
     }

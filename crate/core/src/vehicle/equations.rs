@@ -154,6 +154,9 @@ impl Vehicle {
         let mut spin_accel = [0.0; 4];
         let drive = self.speed_gain * (inp.speed - v.x);
         let n_driven = self.corners.iter().filter(|c| c.driven).count().max(1) as f64;
+        let body = (&rot, &pos, &v, &w);
+        let mut patch = [Patch::default(); 4];
+        let mut first = [TyrePass::default(); 4];
         for (i, c) in self.corners.iter().enumerate() {
             let z = x[ix::TRAVEL + i];
             let zd = x[ix::TRAVEL_RATE + i];
@@ -173,21 +176,40 @@ impl Vehicle {
             rhs[6 + i] += f_spring * cg.spring_ratio - f_damper * cg.damper_ratio;
             frame.spring_defl[i] = defl;
             frame.damper_vel[i] = vd;
-            // Tyre.
-            let t = self.tyre_forces(i, x, inp, contact, (&rot, &pos, &v, &w), &cg)?;
+            // Tyre, first pass: at the kinematic steer.
+            patch[i] = self.patch(i, x, inp, contact, body, &cg);
+            first[i] = self.tyre_pass(i, x, &patch[i], &rot, cg.steer, 0.0);
+        }
+        let rack_defl = self.rack_deflection(&rot, &first);
+        for (i, c) in self.corners.iter().enumerate() {
+            let cg = &geo[i];
+            // Second pass: with the compliance steer and camber of the first pass' forces.
+            let (mut steer, mut t) = (cg.steer, first[i]);
+            if first[i].loaded {
+                let k = &c.compliance;
+                let side = if c.mirrored { -1.0 } else { 1.0 };
+                let f = &first[i];
+                steer = cg.steer - k.toe_per_fy * f.fy - side * k.toe_per_fx * f.fx - k.toe_per_mz * f.mz;
+                if let (Some(rc), true) = (&self.steering_compliance, i < 2) {
+                    steer += rc.steer(i, rack_defl);
+                }
+                let dlean = k.camber_per_fy * f.fy + k.camber_per_mz * f.mz;
+                t = self.tyre_pass(i, x, &patch[i], &rot, steer, dlean);
+            }
             let f_body = rot.transpose() * t.force_world;
             add_path_point(&mut mass, &mut rhs, 0.0, &cg.p, &cg.dp, i, &f_body);
             let mz_body = rot.transpose() * Vector3::new(0.0, 0.0, t.mz);
             for k in 0..3 {
                 rhs[3 + k] += mz_body[k];
             }
-            frame.fz[i] = t.fz;
+            frame.fz[i] = patch[i].fz;
             frame.fy[i] = t.fy;
             frame.fx[i] = t.fx;
-            frame.steer[i] = t.steer;
-            slip_rate[i] = t.slip_rate;
-            let torque = if c.driven { drive / n_driven * t.radius } else { 0.0 };
-            spin_accel[i] = (torque - t.fx * t.radius) / c.spin_inertia;
+            frame.steer[i] = steer;
+            let sigma = c.tyre.relaxation_length(patch[i].fz).max(RELAXATION_FLOOR);
+            slip_rate[i] = if patch[i].ground { t.vx.abs() / sigma * (t.alpha_kin - x[ix::SLIP + i]) } else { 0.0 };
+            let torque = if c.driven { drive / n_driven * patch[i].radius } else { 0.0 };
+            spin_accel[i] = (torque - t.fx * patch[i].radius) / c.spin_inertia;
         }
         // Anti-roll bars: V = ½·(k/l²)·(s_L − s_R)².
         for (axle, bar) in self.arb.iter().enumerate() {
@@ -241,78 +263,79 @@ impl Vehicle {
     }
 }
 
-/// One tyre's forces and lag dynamics.
-struct TyreResult {
+/// Where one tyre meets the road at this instant: what both force passes share.
+#[derive(Clone, Copy, Debug, Default)]
+struct Patch {
+    /// Velocity of the tyre force point (earth axes, m/s).
+    vp_world: Vector3<f64>,
+    fz: f64,
+    /// Loaded radius (m).
+    radius: f64,
+    /// Wheel lean to the road (rad).
+    lean: f64,
+    /// Horizontal forces on.
+    ground: bool,
+}
+
+/// One pass of a tyre's force computation at a given road-wheel steer.
+#[derive(Clone, Copy, Debug, Default)]
+struct TyrePass {
     force_world: Vector3<f64>,
     mz: f64,
-    fz: f64,
     fy: f64,
     fx: f64,
-    steer: f64,
-    radius: f64,
-    slip_rate: f64,
+    /// Kinematic slip angle (rad) and forward speed of the force point in the wheel plane (m/s).
+    alpha_kin: f64,
+    vx: f64,
+    /// The tyre carries horizontal force (on the ground with horizontal forces on).
+    loaded: bool,
 }
 
 impl Vehicle {
-    fn tyre_forces(
-        &self,
-        i: usize,
-        x: &State,
-        inp: &Inputs,
-        contact: Contact,
-        body: (&Matrix3<f64>, &Vector3<f64>, &Vector3<f64>, &Vector3<f64>),
-        cg: &CornerGeometry,
-    ) -> Result<TyreResult> {
+    fn patch(&self, i: usize, x: &State, inp: &Inputs, contact: Contact, body: (&Matrix3<f64>, &Vector3<f64>, &Vector3<f64>, &Vector3<f64>), cg: &CornerGeometry) -> Patch {
         let (rot, pos, v, w) = body;
         let c = &self.corners[i];
         let zd = x[ix::TRAVEL_RATE + i];
         let p_world = pos + rot * cg.p;
         let vp_world = rot * (v + w.cross(&cg.p) + zd * cg.dp);
         let defl = inp.road[i] + c.static_deflection - p_world.z;
-        let ground = contact.horizontal;
         let fz = if contact.bilateral {
             c.tyre_kz * defl + c.tyre_cz * (inp.road_rate[i] - vp_world.z)
         } else if defl > 0.0 { (c.tyre_kz * defl + c.tyre_cz * (inp.road_rate[i] - vp_world.z)).max(0.0) } else { 0.0 };
-        let radius = c.unloaded_radius - defl.max(0.0);
-        let lean = cg.lean - x[ix::EUL];
-        let alpha_lag = x[ix::SLIP + i];
-        let spin = x[ix::SPIN + i];
-        let side = if c.mirrored { -1.0 } else { 1.0 };
-        // Pass 1 without compliance, pass 2 with the compliance steer and camber of pass 1.
-        let mut steer = cg.steer;
-        let mut dlean = 0.0;
-        let mut out = (Vector3::zeros(), 0.0, 0.0, 0.0);
-        let mut alpha_kin = 0.0;
-        let mut vx = 0.0;
-        for pass in 0..2 {
-            let head = rot * Vector3::new(cos(steer), sin(steer), 0.0);
-            let hn = (head.x * head.x + head.y * head.y).sqrt();
-            let ef = Vector3::new(head.x / hn, head.y / hn, 0.0);
-            let el = Vector3::new(-ef.y, ef.x, 0.0);
-            vx = vp_world.dot(&ef);
-            let vy = vp_world.dot(&el);
-            let vref = vx.abs().max(SLIP_SPEED_FLOOR);
-            alpha_kin = atan(-vy / vref);
-            if !ground || fz <= 0.0 {
-                out = (Vector3::new(0.0, 0.0, fz), 0.0, 0.0, 0.0);
-                break;
-            }
-            // Effective rolling radius: the static loaded radius (a real tyre's barely changes
-            // with deflection; the instantaneous loaded radius would turn bounce into slip).
-            let rolling = c.unloaded_radius - c.static_deflection;
-            let kappa = (spin * rolling - vx) / vref;
-            let input = TyreInput { fz, kappa, alpha: c.signs.alpha * alpha_lag, gamma: c.signs.gamma * (lean + dlean), vx };
-            let f = c.tyre.forces(&input);
-            let mz = f.mz * c.signs.mz;
-            out = (ef * f.fx + el * f.fy + Vector3::new(0.0, 0.0, fz), mz, f.fy, f.fx);
-            if pass == 0 {
-                let k = &c.compliance;
-                steer = cg.steer - k.toe_per_fy * f.fy - side * k.toe_per_fx * f.fx - k.toe_per_mz * mz;
-                dlean = k.camber_per_fy * f.fy + k.camber_per_mz * mz;
-            }
+        Patch { vp_world, fz, radius: c.unloaded_radius - defl.max(0.0), lean: cg.lean - x[ix::EUL], ground: contact.horizontal }
+    }
+
+    /// The tyre forces of corner `i` at road-wheel steer `steer` and extra lean `dlean`; the
+    /// lateral force follows the lagged slip state, the heading sets the force directions and
+    /// the kinematic slip the lag drives towards.
+    fn tyre_pass(&self, i: usize, x: &State, pt: &Patch, rot: &Matrix3<f64>, steer: f64, dlean: f64) -> TyrePass {
+        let c = &self.corners[i];
+        let head = rot * Vector3::new(cos(steer), sin(steer), 0.0);
+        let hn = (head.x * head.x + head.y * head.y).sqrt();
+        let ef = Vector3::new(head.x / hn, head.y / hn, 0.0);
+        let el = Vector3::new(-ef.y, ef.x, 0.0);
+        let vx = pt.vp_world.dot(&ef);
+        let vy = pt.vp_world.dot(&el);
+        let vref = vx.abs().max(SLIP_SPEED_FLOOR);
+        let alpha_kin = atan(-vy / vref);
+        if !pt.ground || pt.fz <= 0.0 {
+            return TyrePass { force_world: Vector3::new(0.0, 0.0, pt.fz), alpha_kin, vx, ..Default::default() };
         }
-        let sigma = c.tyre.relaxation_length(fz).max(RELAXATION_FLOOR);
-        let slip_rate = if ground { vx.abs() / sigma * (alpha_kin - alpha_lag) } else { 0.0 };
-        Ok(TyreResult { force_world: out.0, mz: out.1, fz, fy: out.2, fx: out.3, steer, radius, slip_rate })
+        // Effective rolling radius: the static loaded radius (a real tyre's barely changes
+        // with deflection; the instantaneous loaded radius would turn bounce into slip).
+        let rolling = c.unloaded_radius - c.static_deflection;
+        let kappa = (x[ix::SPIN + i] * rolling - vx) / vref;
+        let input = TyreInput { fz: pt.fz, kappa, alpha: c.signs.alpha * x[ix::SLIP + i], gamma: c.signs.gamma * (pt.lean + dlean), vx };
+        let f = c.tyre.forces(&input);
+        let force_world = ef * f.fx + el * f.fy + Vector3::new(0.0, 0.0, pt.fz);
+        TyrePass { force_world, mz: f.mz * c.signs.mz, fy: f.fy, fx: f.fx, alpha_kin, vx, loaded: true }
+    }
+
+    /// Rack deflection (m, +y) under the first-pass front tyre loads; 0 for a rigid column.
+    fn rack_deflection(&self, rot: &Matrix3<f64>, first: &[TyrePass; 4]) -> f64 {
+        match &self.steering_compliance {
+            Some(rc) => rc.deflection([rot.transpose() * first[0].force_world, rot.transpose() * first[1].force_world], [first[0].mz, first[1].mz]),
+            None => 0.0,
+        }
     }
 }

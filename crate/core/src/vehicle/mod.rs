@@ -13,6 +13,7 @@ pub mod model;
 pub mod observe;
 pub mod parts;
 pub mod spec;
+pub mod steering;
 pub mod stops;
 pub mod validate;
 

@@ -8,6 +8,7 @@
 //! is a point mass on its wheel-centre path ρ(z) (from [`CornerKinematics`]) plus a spin inertia.
 
 use super::spec::{AntiRollBar, PiecewiseDamper, Stop};
+use super::steering::RackCompliance;
 use crate::suspension::{AxleCompliance, CornerKinematics};
 use crate::tyre::TyreForceModel;
 use nalgebra::{Matrix3, Vector3};
@@ -111,6 +112,8 @@ pub struct Vehicle {
     pub arb: [AntiRollBar; 2],
     pub rack_gain: f64,
     pub rack_limit: f64,
+    /// Steering-system compliance; `None`: a rigid column.
+    pub steering_compliance: Option<RackCompliance>,
     pub speed_gain: f64,
     /// Tyre horizontal forces on/off (off for free-vibration energy checks at standstill).
     pub ground_forces: bool,

@@ -8,6 +8,7 @@
 use super::ideal::IdealCorner;
 use super::model::{Corner, DamperLaw, TyreSigns, Vehicle, G};
 use super::spec::{DrivenAxle, TyreSpec, VehicleSpec};
+use super::steering::RackCompliance;
 use super::validate::validate;
 use crate::suspension::table::{mirror_compliance, CornerTable, TableExtent};
 use crate::suspension::{Axle, AxleCharacteristics, AxleCompliance, CornerKinematics, Side};
@@ -153,6 +154,7 @@ impl Vehicle {
             arb: [spec.front.anti_roll_bar.clone(), spec.rear.anti_roll_bar.clone()],
             rack_gain: spec.steering.rack_gain,
             rack_limit: spec.steering.rack_limit,
+            steering_compliance: None,
             speed_gain: spec.driveline.speed_controller_gain,
             ground_forces: true,
             damper_law: DamperLaw::Piecewise,
@@ -161,6 +163,10 @@ impl Vehicle {
             tracks: spec.tracks(),
             body_width: b.width,
         };
+        if let Some(k) = spec.steering.column_stiffness {
+            let [fl, fr, ..] = &veh.corners;
+            veh.steering_compliance = Some(RackCompliance::new([fl, fr], veh.rack_gain, k)?);
+        }
         veh.solve_preloads()?;
         Ok(veh)
     }

@@ -277,6 +277,11 @@ pub struct Steering {
     pub rack_gain: f64,
     /// Rack travel limit each way (m).
     pub rack_limit: f64,
+    /// Torsional stiffness of the steering system seen at the steering wheel with the wheel
+    /// held (N·m/rad): torsion bar, column, intermediate shaft, rack housing mounts and tie
+    /// rods in series, referred to the steering wheel. Absent: a rigid steering system.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub column_stiffness: Option<f64>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]

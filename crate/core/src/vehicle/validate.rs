@@ -94,6 +94,9 @@ pub fn validate(s: &VehicleSpec) -> Result<()> {
         return Err(OlleyError::validation("steering.rack_gain", "must not be zero"));
     }
     positive("steering.rack_limit", s.steering.rack_limit)?;
+    if let Some(k) = s.steering.column_stiffness {
+        positive("steering.column_stiffness", k)?;
+    }
     non_negative("driveline.speed_controller_gain", s.driveline.speed_controller_gain)?;
     if !(s.wheelbase() > 0.0) {
         return Err(OlleyError::validation("rear.hardpoints.wheel_centre", "rear wheel centre must lie behind the front"));

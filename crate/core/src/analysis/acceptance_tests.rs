@@ -17,12 +17,8 @@ fn linear_tyres(c_alpha: f64, c_kappa: f64) -> [Box<dyn crate::tyre::TyreForceMo
     std::array::from_fn(|_| Box::new(LinearTyre::new(c_alpha, c_kappa, 0.0, 0.0).unwrap()) as Box<dyn crate::tyre::TyreForceModel>)
 }
 
-/// Bicycle-model yaw-rate and lateral-acceleration FRFs per steering-wheel angle.
-fn bicycle(m: f64, iz: f64, a: f64, b: f64, cf: f64, cr: f64, v: f64, ratio: f64, f: f64) -> (C64, C64) {
-    bicycle_with_trail(m, iz, a, b, cf, cr, v, ratio, f, 0.0)
-}
-
-/// The bicycle model whose front tyres carry an aligning moment Mz = −t·Fy (pneumatic trail t):
+/// Bicycle-model yaw-rate and lateral-acceleration FRFs per steering-wheel angle, for front
+/// tyres carrying an aligning moment Mz = −t·Fy (pneumatic trail t; 0 for the plain model):
 /// the front force's yaw moment arm is a − t.
 fn bicycle_with_trail(m: f64, iz: f64, a: f64, b: f64, cf: f64, cr: f64, v: f64, ratio: f64, f: f64, t: f64) -> (C64, C64) {
     let s = C64::new(0.0, 2.0 * std::f64::consts::PI * f);

@@ -25,6 +25,8 @@ pub struct Profile {
 /// One cosine of the profile: spatial frequency n (cycles/m), amplitude a = sqrt(2·G_d(n)·Δn),
 /// coherence γ(n) and the random phases of the left track and of the independent one.
 struct Component {
+    // Read by the term-by-term test reference; the generator works from the FFT bins.
+    #[cfg_attr(not(test), allow(dead_code))]
     n: f64,
     amp: f64,
     coherence: f64,

@@ -65,6 +65,7 @@ const GROUPS: Record<string, Param[]> = {
     { label: 'Driver seat y', path: 'seat.driver.1', unit: 'mm', scale: 1e3 },
     { label: 'Driver seat z', path: 'seat.driver.2', unit: 'mm', scale: 1e3 },
     { label: 'Rack gain', path: 'steering.rack_gain', unit: 'mm/rev', scale: 2e3 * Math.PI },
+    { label: 'Steering stiffness at the steering wheel', path: 'steering.column_stiffness', unit: 'N·m/deg', scale: DEG },
   ],
   ...axleParams('front', 'front'),
   ...axleParams('rear', 'rear'),

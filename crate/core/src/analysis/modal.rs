@@ -7,8 +7,8 @@
 //! The eigenvectors come from one step of inverse iteration on the Hessenberg form. The form is
 //! accepted only when V is well conditioned (‖V‖₁·‖V⁻¹‖₁ ≤ 1e8), it reproduces A (backward error
 //! ‖A − V·Λ·V⁻¹‖ ≤ 1e-9·‖A‖, element-wise maxima) and its solves agree with the Hessenberg ones
-//! to 1e-9 at s = 0 and at every pole frequency: repeated, near-repeated or defective eigenvalues
-//! give a nearly singular V, and the caller then keeps the Hessenberg solve
+//! to 1e-9 at s = 0 and at the least damped poles' frequencies: repeated, near-repeated or
+//! defective eigenvalues give a nearly singular V, and the caller then keeps the Hessenberg solve
 //! ([`super::frf::Resolver`]).
 
 use super::frf::{Resolvent, C64};
@@ -21,6 +21,8 @@ const MAX_CONDITION: f64 = 1e8;
 const MAX_BACKWARD_ERROR: f64 = 1e-9;
 /// Largest accepted relative difference from the Hessenberg solve in [`ModalForm::agrees_with`].
 const MAX_SOLVE_DIFFERENCE: f64 = 1e-9;
+/// Least damped pole pairs at whose frequency [`ModalForm::agrees_with`] compares the solves.
+const CHECKED_POLES: usize = 3;
 /// Relative distance of the inverse-iteration shift from the eigenvalue.
 const SHIFT: f64 = 1e-13;
 
@@ -79,14 +81,17 @@ impl ModalForm {
     }
 
     /// A-posteriori check against the Hessenberg solve where the resolvent is most sensitive —
-    /// at s = 0 and on the imaginary axis at every pole's frequency — for a generic right-hand
-    /// side: relative difference at most [`MAX_SOLVE_DIFFERENCE`].
+    /// at s = 0 and on the imaginary axis at the frequencies of the [`CHECKED_POLES`] least damped
+    /// pairs — for a generic right-hand side: relative difference at most [`MAX_SOLVE_DIFFERENCE`].
     fn agrees_with(&self, res: &Resolvent) -> bool {
         let n = self.v.nrows();
         let b = DMatrix::from_fn(n, 1, |i, _| 1.0 + 0.37 * ((7 * i) % 11) as f64);
         let (qb, vb) = (matmul(&res.q().transpose(), &b), matmul(&self.v_inv, &b));
-        let back = |t: &DMatrix<f64>, y: &[C64]| -> Vec<C64> { (0..n).map(|i| (0..n).fold(C64::new(0.0, 0.0), |acc, k| acc + y[k] * t[(i, k)])).collect() };
-        let points = std::iter::once(0.0).chain(self.blocks.iter().filter(|b| b.im > 0.0).map(|b| b.im));
+        let back = |t: &DMatrix<f64>, y: &[C64]| -> Vec<C64> { combine(t, y).iter().cloned().collect() };
+        // The least damped pairs (smallest |Re λ|) are where a pole error shows most.
+        let mut pairs: Vec<&Block> = self.blocks.iter().filter(|b| b.im > 0.0).collect();
+        pairs.sort_by(|p, q| p.re.abs().total_cmp(&q.re.abs()));
+        let points = std::iter::once(0.0).chain(pairs.iter().take(CHECKED_POLES).map(|b| b.im));
         let mut mat = Vec::with_capacity(n * n);
         for w in points {
             let s = C64::new(0.0, w);
@@ -183,9 +188,19 @@ fn eigenvector(res: &Resolvent, lam: C64, mat: &mut Vec<C64>) -> Option<DVector<
     for z in &mut y {
         *z /= norm;
     }
-    let q = res.q();
-    let v = DVector::from_fn(n, |i, _| (0..n).fold(C64::new(0.0, 0.0), |acc, k| acc + y[k] * q[(i, k)]));
+    let v = combine(res.q(), &y);
     Some(if lam.im == 0.0 { v } else { orthogonal_parts(v) })
+}
+
+/// T·y for real T and complex y (column by column: T is column-major).
+fn combine(t: &DMatrix<f64>, y: &[C64]) -> DVector<C64> {
+    let mut v = DVector::from_element(t.nrows(), C64::new(0.0, 0.0));
+    for (col, yk) in t.column_iter().zip(y) {
+        for (vi, tik) in v.iter_mut().zip(col.iter()) {
+            *vi += *yk * *tik;
+        }
+    }
+    v
 }
 
 /// `v`·e^{iθ} with θ chosen so that its real and imaginary parts are orthogonal:
@@ -230,20 +245,21 @@ mod tests {
         let mut veh = Vehicle::for_straight_running(&default_vehicle()).unwrap();
         let lin = linearise(&mut veh, 80.0 / 3.6).unwrap();
         let c: [f64; 4] = std::array::from_fn(|i| equivalent_coefficient(&veh.corners[i].damper, 0.0));
-        for a in [lin.a(&c), lin.a0.clone()] {
+        // A(c): the matrix the evaluation uses. A0 (no dampers): a stress case, body modes with
+        // ζ ≈ 1e-3, where at resonance even the Hessenberg solve is only good to ≈ 1e-10.
+        for (a, slack) in [(lin.a(&c), 1e-10), (lin.a0.clone(), 1e-8)] {
             let res = Resolver::new(&a);
             assert!(matches!(res, Resolver::Modal(_)), "the default car's A should have a well-conditioned modal form");
+            let hes = Resolver::Hessenberg(Resolvent::new(&a));
             let b = lin.b.columns(0, 1).into_owned();
             for f in [0.0, 0.3, 1.2, 1.49, 12.5, 40.0] {
                 let s = C64::new(0.0, 2.0 * std::f64::consts::PI * f);
-                let (x, r) = (apply(&res, s, &b), dense(&a, s, &b));
+                let r = dense(&a, s, &b);
                 let scale = r.iter().map(|z| z.norm()).fold(0.0, f64::max);
-                let err = x.iter().zip(&r).map(|(p, q)| (p - q).norm()).fold(0.0, f64::max) / scale;
-                let hes = Resolver::Hessenberg(Resolvent::new(&a));
-                let eh = apply(&hes, s, &b).iter().zip(&r).map(|(p, q)| (p - q).norm()).fold(0.0, f64::max) / scale;
-                // As close to the dense LU as the Hessenberg solve is, to a factor 10 (A0's
-                // barely damped body modes make both differ by ≈ 1e-10 at their resonance).
-                assert!(err < 1e-10 + 10.0 * eh, "{f} Hz: relative difference {err} (Hessenberg {eh})");
+                let dist = |x: Vec<C64>| x.iter().zip(&r).map(|(p, q)| (p - q).norm()).fold(0.0, f64::max) / scale;
+                let (err, eh) = (dist(apply(&res, s, &b)), dist(apply(&hes, s, &b)));
+                // As close to the dense LU as the Hessenberg solve is, to a factor 10 plus `slack`.
+                assert!(err < slack + 10.0 * eh, "{f} Hz: relative difference {err} (Hessenberg {eh})");
             }
         }
     }

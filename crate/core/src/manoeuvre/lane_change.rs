@@ -158,7 +158,7 @@ pub struct LaneChange {
 /// (0.5 s and 0.6 s of preview differ by 5–15 cm of clearance), and which suits a car depends on
 /// its yaw response. The other four were picked on study designs from 0.1 to 2.2 deg/g understeer
 /// (docs/vehicle.md, "Practised driver").
-pub const PRACTICE: [(f64, f64, f64); 5] = [(0.6, 0.25, 6.0), (0.5, 0.25, 6.0), (0.55, 0.15, 6.0), (0.55, 0.25, 8.0), (0.6, 0.25, 8.0)];
+pub const PRACTICE: [(f64, f64, f64); 5] = [(0.6, 0.05, 7.0), (0.6, 0.1, 6.0), (0.6, 0.0, 8.0), (0.55, 0.15, 7.0), (0.65, 0.0, 5.0)];
 
 /// The practice run `k` of [`PRACTICE`].
 pub fn practice_driver(k: usize) -> Driver {
@@ -191,7 +191,9 @@ pub struct Driver {
     /// How far ahead (s of travel) the feed-forward reads the path curvature: the lag from
     /// steering-wheel angle to lateral acceleration.
     pub lead: f64,
-    /// Gain of the lateral-error correction relative to pure pursuit's 2L/l² (−).
+    /// Gain of the lateral-error correction relative to pure pursuit's 2·(L + K·V²)/l² (−): pure
+    /// pursuit with the car's own steady-state steer per curvature, V²/(a_y/δ_H), in place of the
+    /// kinematic i·L, so an understeering car gets the same loop gain as a neutral one.
     pub gain: f64,
     /// Distance the reference path keeps from the cones (m).
     pub margin: f64,
@@ -199,7 +201,7 @@ pub struct Driver {
 
 impl Default for Driver {
     fn default() -> Self {
-        Driver { preview: 0.6, lead: 0.25, gain: 6.0, margin: PATH_MARGIN }
+        Driver { preview: 0.6, lead: 0.05, gain: 7.0, margin: PATH_MARGIN }
     }
 }
 
@@ -210,10 +212,9 @@ pub fn double_lane_change_with(veh: &Vehicle, speed: f64, vehicle_width: f64, dt
     let mut x0 = veh.running_equilibrium(speed)?;
     x0[ix::POS] = -RUN_IN;
     x0[ix::POS + 1] = course.start_y;
-    let ratio = veh.steering_ratio()?;
     let gain = lat_acc_gain(veh, speed)?;
     let ld = (preview_time * speed).max(5.0);
-    let k_fb = driver.gain * ratio * 2.0 * veh.wheelbase / (ld * ld);
+    let k_fb = driver.gain * 2.0 * speed * speed / gain / (ld * ld);
     let mut input = |_t: f64, x: &State| {
         let (px, py, psi, r) = (x[ix::POS], x[ix::POS + 1], x[ix::EUL + 2], x[ix::OMEGA + 2]);
         let ff = course.curvature(px + driver.lead * speed) * speed * speed / gain;
@@ -292,14 +293,15 @@ mod tests {
     #[test]
     #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn practice_keeps_the_first_clean_run_or_else_the_best_one() {
-        // A car with more roll understeer in the rear (pivot axis dropped outboard) that the
-        // default preview time drives into a cone: practice must find a run at least as good.
+        // A car with more roll understeer in the rear (pivot axis dropped 50 mm outboard) that
+        // the first setting drives into a cone: practice must find a run at least as good.
         let mut spec = default_vehicle();
-        spec.rear.hardpoints.arm_pivot_outer[2] -= 0.03;
+        spec.rear.hardpoints.arm_pivot_outer[2] -= 0.05;
         let veh = Vehicle::from_spec(&spec).unwrap();
         let (v, w, dt) = (100.0 / 3.6, spec.body.width, 2e-3);
         let practised = double_lane_change(&veh, v, w, dt).unwrap();
         let runs: Vec<LaneChange> = (0..PRACTICE.len()).map(|k| double_lane_change_with(&veh, v, w, dt, practice_driver(k)).unwrap()).collect();
+        assert!(!runs[0].in_course, "the test needs a car the first setting takes into a cone");
         let expected = match runs.iter().find(|r| r.in_course) {
             Some(first_clean) => first_clean,
             None => runs.iter().fold(&runs[0], |b, r| if r.min_clearance > b.min_clearance { r } else { b }),

@@ -1,10 +1,10 @@
 //! Times one `linear` evaluation of every metric of the default car, and each of its stages.
 //! Run: `cargo run --release -p olley-core --example evaluate_bench [-- time]`.
 
-use olley_core::analysis::equivalent_damping::equivalent_coefficient;
+use olley_core::analysis::frf::Resolver;
 use olley_core::analysis::handling_frf::{yaw_peak_on, HandlingFrf, HandlingGrid};
 use olley_core::analysis::linearise::linearise;
-use olley_core::analysis::ride_spectrum::{ride, RideSetup};
+use olley_core::analysis::ride_spectrum::{ride_with, RideSetup};
 use olley_core::metrics::evaluate::{evaluate, EvalOptions, Mode};
 use olley_core::metrics::linear_metrics::{half_car_metrics, modal_metrics, yaw_fit_metrics};
 use olley_core::suspension::table::TableExtent;
@@ -66,13 +66,18 @@ fn main() {
         half_car_metrics(&veh, &mut m).unwrap();
         m
     });
-    time("modal_metrics (eigenvalues, modes)", n, || {
+    time("modal_metrics (eigenvalues, modal form, modes)", n, || {
         let mut m = BTreeMap::new();
         modal_metrics(&veh, &lin, &mut m).unwrap()
     });
-    let c_small: [f64; 4] = std::array::from_fn(|i| equivalent_coefficient(&veh.corners[i].damper, 0.0));
-    time("HandlingFrf::new", n, || HandlingFrf::new(&lin, &c_small));
-    let frf = HandlingFrf::new(&lin, &c_small);
+    // The handling FRF and the ride reuse modal_metrics' resolvent, as `evaluate` does.
+    let (c_small, res) = modal_metrics(&veh, &lin, &mut BTreeMap::new()).unwrap();
+    let a_small = lin.a(&c_small);
+    time("  complex_eigenvalues (Schur)", n, || a_small.clone().complex_eigenvalues());
+    let eig = a_small.clone().complex_eigenvalues();
+    time("  Resolver::with_eigenvalues (modal form)", n, || Resolver::with_eigenvalues(&a_small, &eig));
+    time("HandlingFrf::with_resolver", n, || HandlingFrf::with_resolver(&lin, &c_small, res.clone()));
+    let frf = HandlingFrf::with_resolver(&lin, &c_small, res.clone());
     time("  one handling FRF point", n, || frf.eval(black_box(0.7)));
     time("  HandlingGrid::new (81 points)", n, || HandlingGrid::new(&frf));
     let grid = HandlingGrid::new(&frf);
@@ -91,7 +96,7 @@ fn main() {
         band: (opts.road.band[0], opts.road.band[1]),
         per_octave: opts.panels_per_octave.max(1),
     };
-    time("ride (spectrum, damper iterations)", n, || ride(&lin, &veh, &dampers, &setup));
+    time("ride_with (spectrum, damper iterations)", n, || ride_with(&lin, &veh, &dampers, &setup, &res));
     let e = evaluate(&spec, &opts);
     assert!(e.valid, "{:?}", e.reason);
     println!("--");

@@ -59,6 +59,28 @@ pub struct RideNodes {
     gdu: DMatrix<f64>,
 }
 
+/// The damper velocities' rows are damper_ratio × travel rate (v_d = r(z)·ż with ż ≈ 1e-20 at the
+/// equilibrium, so ∂v_d/∂z ≈ 0; no acceleration or road feedthrough). When the linear model shows
+/// that structure (every other entry of the row below 1e-12 of rᵢ; ≈ 1e-23 on the default car),
+/// the ratios rᵢ, so that those rows need no projection of their own; `None` otherwise (the
+/// general projection is kept).
+fn damper_velocity_ratios(lin: &LinearModel, c0: &DMatrix<f64>, gd: &DMatrix<f64>, cols: &[Option<usize>; 4]) -> Option<[f64; 4]> {
+    let mut ratio = [0.0; 4];
+    for i in 0..4 {
+        let col = cols[i]?;
+        let r = DV + i;
+        let tiny = 1e-12 * c0[(r, col)].abs();
+        let single = (0..c0.ncols()).all(|j| j == col || c0[(r, j)].abs() <= tiny);
+        let no_accel = gd.row(r).iter().all(|&g| g == 0.0);
+        let no_road = (0..4).all(|j| lin.d[(ROWS[r], input::ROAD + j)] == 0.0 && lin.d[(ROWS[r], input::ROAD_RATE + j)] == 0.0);
+        if !(single && no_accel && no_road) {
+            return None;
+        }
+        ratio[i] = c0[(r, col)];
+    }
+    Some(ratio)
+}
+
 /// Column of the travel rate of corner `i` among the reduced states.
 fn rate_col(lin: &LinearModel, i: usize) -> Option<usize> {
     lin.states.iter().position(|&k| k == ix::TRAVEL_RATE + i)
@@ -84,7 +106,9 @@ impl RideNodes {
         let v = lin.speed;
         let tau = veh.wheelbase / v;
         let grid = log_gauss_legendre(setup.band.0 * v, setup.band.1 * v, setup.per_octave.max(1));
-        let proj_rows: Vec<f64> = (0..8 * n).map(|k| {
+        let dv_ratio = damper_velocity_ratios(lin, &c0, &gd, &cols);
+        let n_proj = if dv_ratio.is_some() { 4 } else { 8 };
+        let proj_rows: Vec<f64> = (0..n_proj * n).map(|k| {
             let (r, l) = (k / n, k % n);
             if r < 4 { eq[(r, l)] } else { cq[(DV + r - 4, l)] }
         }).collect();
@@ -118,11 +142,16 @@ impl RideNodes {
             let mut pr = [[ZERO; NC]; 8];
             for l in 0..n {
                 let xl = &xs[l * NC..(l + 1) * NC];
-                for (r, acc) in pr.iter_mut().enumerate() {
+                for (r, acc) in pr[..n_proj].iter_mut().enumerate() {
                     let w = proj_rows[r * n + l];
                     for (a, x) in acc.iter_mut().zip(xl) {
                         *a += x * w;
                     }
+                }
+            }
+            if let Some(ratio) = dv_ratio {
+                for i in 0..4 {
+                    pr[4 + i] = std::array::from_fn(|c| pr[i][c] * ratio[i]);
                 }
             }
             let dmix: [[C64; 2]; NR] = std::array::from_fn(|r| {

@@ -7,7 +7,8 @@
 use crate::{math, OlleyError, Result};
 use nalgebra::{DMatrix, DVector};
 use rustfft::num_complex::Complex64;
-use std::f64::consts::PI;
+
+pub use super::second_order_fit::{fit_second_order, fit_second_order_with_gain, projected_residual, FitModel, SecondOrderFit, ZETA_MAX};
 
 /// A frequency response sampled at increasing frequencies (Hz, ≥ 0).
 #[derive(Clone, Debug, PartialEq)]
@@ -141,111 +142,6 @@ pub fn equivalent_time_lag(frf: &SampledFrf, f_hz: f64) -> Result<f64> {
         return Err(OlleyError::invalid_argument("equivalent time lag needs a frequency above 0 Hz"));
     }
     Ok(-phase_deg_at(frf, f_hz)? / (360.0 * f_hz))
-}
-
-/// Which numerator the second-order fit uses; the denominator is 1 + 2ζ·s/ω_n + s²/ω_n².
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum FitModel {
-    /// G0 (no zero): a plain second-order system.
-    NoZero,
-    /// G0·(1 + T·s): yaw rate of the two-DOF bicycle model.
-    OneZero,
-    /// G0·(1 + T1·s + T2·s²): lateral acceleration of the bicycle model.
-    TwoZeros,
-}
-
-/// Result of [`fit_second_order`].
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
-pub struct SecondOrderFit {
-    /// Static gain G0 of the fitted model.
-    pub static_gain: f64,
-    /// Undamped natural frequency f_n = ω_n/2π, Hz (not the resonance frequency).
-    pub natural_frequency_hz: f64,
-    /// Damping ratio ζ.
-    pub damping_ratio: f64,
-    /// Numerator time constants [T1, T2] (s, s²), zero where the model has none.
-    pub numerator: [f64; 2],
-    /// RMS of |H − H_fit| / max|H| over the fitted samples.
-    pub relative_residual: f64,
-}
-
-impl SecondOrderFit {
-    /// The fitted H(j2πf).
-    pub fn response(&self, f_hz: f64) -> Complex64 {
-        let s = Complex64::new(0.0, 2.0 * PI * f_hz);
-        let wn = 2.0 * PI * self.natural_frequency_hz;
-        let num = Complex64::new(1.0, 0.0) + s * self.numerator[0] + s * s * self.numerator[1];
-        let den = Complex64::new(1.0, 0.0) + s * (2.0 * self.damping_ratio / wn) + s * s / (wn * wn);
-        num / den * self.static_gain
-    }
-}
-
-/// Fits N(s)/D(s) with D = 1 + d1·s + d2·s² to the samples with f ≤ f_max.
-///
-/// Linear least squares on H·D − N = 0 (Levy 1959), refined by Sanathanan–Koerner iterations
-/// (each pass reweights by 1/|D_previous|), which for exact data of the model's form recovers
-/// it to rounding. ω_n = 1/√d2, ζ = d1·ω_n/2. Frequencies are scaled by the largest fitted ω
-/// for conditioning.
-pub fn fit_second_order(frf: &SampledFrf, model: FitModel, f_max: f64) -> Result<SecondOrderFit> {
-    let part = frf.up_to(f_max)?;
-    let nn = match model {
-        FitModel::NoZero => 1,
-        FitModel::OneZero => 2,
-        FitModel::TwoZeros => 3,
-    };
-    let ws = 2.0 * PI * part.freq_hz[part.freq_hz.len() - 1];
-    let m = part.h.len();
-    let mut weight = vec![1.0; m];
-    let mut x = DVector::zeros(nn + 2);
-    for _ in 0..8 {
-        let mut a = DMatrix::zeros(2 * m, nn + 2);
-        let mut b = DVector::zeros(2 * m);
-        for i in 0..m {
-            let s = Complex64::new(0.0, 2.0 * PI * part.freq_hz[i] / ws);
-            let h = part.h[i];
-            let mut cols = Vec::with_capacity(nn + 2);
-            let mut sk = Complex64::new(1.0, 0.0);
-            for _ in 0..nn {
-                cols.push(sk); // N coefficients n0, n1, n2
-                sk *= s;
-            }
-            cols.push(-h * s);
-            cols.push(-h * s * s);
-            for (j, c) in cols.iter().enumerate() {
-                a[(2 * i, j)] = c.re * weight[i];
-                a[(2 * i + 1, j)] = c.im * weight[i];
-            }
-            b[2 * i] = h.re * weight[i];
-            b[2 * i + 1] = h.im * weight[i];
-        }
-        x = least_squares(a, b)?;
-        for i in 0..m {
-            let s = Complex64::new(0.0, 2.0 * PI * part.freq_hz[i] / ws);
-            let d = Complex64::new(1.0, 0.0) + s * x[nn] + s * s * x[nn + 1];
-            weight[i] = 1.0 / math::cabs(d).max(1e-12);
-        }
-    }
-    let (d1, d2) = (x[nn] / ws, x[nn + 1] / (ws * ws));
-    if !(d2 > 0.0 && d1 > 0.0) || x[0] == 0.0 {
-        return Err(OlleyError::invalid_argument(
-            "second-order fit: the response does not look like a stable second-order system",
-        ));
-    }
-    let wn = 1.0 / d2.sqrt();
-    let g0 = x[0];
-    let t1 = if nn > 1 { x[1] / ws / g0 } else { 0.0 };
-    let t2 = if nn > 2 { x[2] / (ws * ws) / g0 } else { 0.0 };
-    let mut fit = SecondOrderFit {
-        static_gain: g0,
-        natural_frequency_hz: wn / (2.0 * PI),
-        damping_ratio: d1 * wn / 2.0,
-        numerator: [t1, t2],
-        relative_residual: 0.0,
-    };
-    let hmax = part.h.iter().map(|&z| math::cabs(z)).fold(0.0, f64::max).max(1e-300);
-    let ss: f64 = part.freq_hz.iter().zip(&part.h).map(|(&f, &h)| (h - fit.response(f)).norm_sqr()).sum();
-    fit.relative_residual = (ss / m as f64).sqrt() / hmax;
-    Ok(fit)
 }
 
 /// min ‖A·x − b‖ by modified Gram–Schmidt QR with one reorthogonalisation pass (stable for the

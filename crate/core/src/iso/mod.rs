@@ -5,6 +5,7 @@ pub mod weighting;
 pub mod coherence;
 pub mod road;
 pub mod characteristic;
+pub mod second_order_fit;
 pub mod road_profile;
 pub mod weighting_filter;
 pub mod comfort;

@@ -54,7 +54,7 @@ fn main() {
                 std::hint::black_box(fit_second_order(std::hint::black_box(frf), FitModel::OneZero, FIT_MAX_HZ).ok());
             }
             let dt = t.elapsed().as_secs_f64() * 1e6 / reps as f64;
-            let key = match fit { Ok(f) if f.damping_ratio >= 4.999 => "at the damping cap", Ok(_) => "interior", Err(_) => "failed" };
+            let key = match fit { Ok(f) if f.at_damping_cap => "at the damping cap", Ok(_) => "interior", Err(_) => "failed" };
             let e = by.entry(key).or_insert((0.0, 0));
             e.0 += dt;
             e.1 += 1;
@@ -80,16 +80,10 @@ fn main() {
     stat("f_n (Hz)", ok.iter().map(|(_, f)| f.natural_frequency_hz).collect());
     stat("zeta", ok.iter().map(|(_, f)| f.damping_ratio).collect());
     stat("relative residual", ok.iter().map(|(_, f)| f.relative_residual).collect());
-    let edge = ok.iter().filter(|(_, f)| f.damping_ratio > 99.0 || f.natural_frequency_hz > 240.0).count();
-    println!("  {edge} fits at the edge of the parameter box (first-order limit)");
-    stat("G0 of edge fits", ok.iter().filter(|(_, f)| f.damping_ratio > 99.0).map(|(_, f)| f.static_gain).collect());
-    stat("G0 of interior fits", ok.iter().filter(|(_, f)| f.damping_ratio <= 99.0).map(|(_, f)| f.static_gain).collect());
-    let lag: Vec<_> = fits.iter().filter_map(|(_, frf, _)| fit_second_order(frf, FitModel::OneZeroLag, FIT_MAX_HZ).ok()).collect();
-    println!("with a fitted lag ({} fits):", lag.len());
-    stat("f_n (Hz)", lag.iter().map(|f| f.natural_frequency_hz).collect());
-    stat("zeta", lag.iter().map(|f| f.damping_ratio).collect());
-    stat("lag (s)", lag.iter().map(|f| f.lag_s).collect());
-    stat("relative residual", lag.iter().map(|f| f.relative_residual).collect());
+    let edge = ok.iter().filter(|(_, f)| f.at_damping_cap).count();
+    println!("  {edge} fits on the damping cap (first-order-like in the band)");
+    stat("G0 at the damping cap", ok.iter().filter(|(_, f)| f.at_damping_cap).map(|(_, f)| f.static_gain).collect());
+    stat("G0 inside", ok.iter().filter(|(_, f)| !f.at_damping_cap).map(|(_, f)| f.static_gain).collect());
     // The failed fits first, then the largest residuals.
     let mut order: Vec<usize> = (0..fits.len()).collect();
     let key = |i: usize| fits[i].2.as_ref().map_or(f64::INFINITY, |f| f.relative_residual);

@@ -4,26 +4,33 @@
 //!
 //! **Method: variable projection** (Golub & Pereyra 1973) with ω_n > 0 and ζ > 0 built in.
 //! For a fixed denominator the numerator coefficients enter linearly, so they are eliminated by
-//! a small linear least-squares solve and the residual
-//!   F(ω_n, ζ) = Σᵢ |Hᵢ − N(sᵢ)/D(sᵢ)|²
-//! is minimised over the two nonlinear parameters p = ln(ω_n/ω_s), q = ln ζ (ω_s = 2π·f_last)
-//! by Levenberg–Marquardt with Kaufman's (1975) Jacobian, from the best point of a fixed
-//! 6 × 5 grid. Working in logarithms makes ω_n and ζ positive by construction, so an
-//! overdamped response (ζ > 1, two real poles) is an ordinary result and never a failure.
-//! For data of the model's form the minimum is F = 0 at the true parameters, which
-//! Gauss–Newton reaches to rounding.
+//! a small linear least-squares solve, leaving the residual
+//!   F(ω_n, ζ) = min over N of Σᵢ |Hᵢ − N(sᵢ)/D(sᵢ)|²
+//! of the two nonlinear parameters p = ln(ω_n/ω_s), q = ln ζ (ω_s = 2π·f_last). Working in
+//! logarithms makes ω_n and ζ positive by construction, so an overdamped response (ζ > 1, two
+//! real poles) is an ordinary result and never a failure.
+//!
+//! Search: F on a fixed 6 × 5 grid; Newton descents (finite-difference gradient and Hessian of
+//! F, backtracking, the Hessian shifted to positive definite) from the best two local minima of
+//! the grid — one start is not enough, F can have a second valley where a real pole trades
+//! places with the zero; then, when the residual is at rounding level (data of the model's
+//! form), a Gauss–Newton polish with Kaufman's (1975) Jacobian on explicitly formed residuals,
+//! which recovers such data to ~1e-12. F itself is evaluated in one pass from six sums over the
+//! samples (the Gram matrix of the columns s^k/D is nearly diagonal because s is imaginary), so
+//! a fit costs ~150 evaluations of a few flops per sample.
 //!
 //! Why not Levy/Sanathanan–Koerner (the previous method): it minimises the linearised error
 //! |H·D − N|², unconstrained in D. When the response is close to first order (a pole near the
 //! zero: near-neutral or heavily damped cars) or carries an extra lag (tyre relaxation), the
-//! linearised optimum has 1/ω_n² < 0 and the fit failed; a third of the default study's DOE did.
+//! linearised optimum had 1/ω_n² < 0 and the fit failed: 325 of the 1024 DOE designs of the
+//! default study did.
 //!
 //! The box: f_n from f_last/100 to 100·f_last, ζ from 0.01 to [`ZETA_MAX`] = 5. A response with
-//! no second pole distinguishable in the band (close to first order: the residual falls
-//! monotonically along 2ζ/ω_n = const towards ζ → ∞) ends on the ζ cap, reported as
-//! `at_damping_cap`; the value is then a floor ("5 or more"), not a measurement. Every operation
-//! is IEEE arithmetic or [`crate::math`] in a fixed order, with a fixed start grid and
-//! deterministic stopping rules: the result is the same bit for bit on every target.
+//! no second pole distinguishable in the band (close to first order: F falls monotonically along
+//! 2ζ/ω_n = const towards ζ → ∞) ends on the ζ cap, flagged `at_damping_cap`; the value is then
+//! a floor ("5 or more"), not a measurement. Every operation is IEEE arithmetic or
+//! [`crate::math`] in a fixed order, with a fixed grid and deterministic stopping rules: the
+//! result is the same bit for bit on every target.
 
 use super::characteristic::SampledFrf;
 use crate::{math, OlleyError, Result};
@@ -39,16 +46,6 @@ pub enum FitModel {
     OneZero,
     /// G0·(1 + T1·s + T2·s²): lateral acceleration of the bicycle model.
     TwoZeros,
-}
-
-impl FitModel {
-    fn numerator_terms(self) -> usize {
-        match self {
-            FitModel::NoZero => 1,
-            FitModel::OneZero => 2,
-            FitModel::TwoZeros => 3,
-        }
-    }
 }
 
 /// Result of [`fit_second_order`].
@@ -88,29 +85,39 @@ pub fn fit_second_order(frf: &SampledFrf, model: FitModel, f_max: f64) -> Result
 /// As [`fit_second_order`]; with `static_gain = Some(g0)` the numerator is G0 = g0 exactly
 /// (a known H(0)) and only the time constants are fitted.
 pub fn fit_second_order_with_gain(frf: &SampledFrf, model: FitModel, f_max: f64, static_gain: Option<f64>) -> Result<SecondOrderFit> {
-    let part = frf.up_to(f_max)?;
-    let fit = Fit::new(&part, model, static_gain)?;
-    let theta = fit.minimise();
-    fit.result(theta).ok_or_else(|| OlleyError::invalid_argument("second-order fit: degenerate samples"))
+    let fit = Fit::new(&frf.up_to(f_max)?, model, static_gain)?;
+    fit.result(fit.minimise()).ok_or_else(|| OlleyError::invalid_argument("second-order fit: degenerate samples"))
 }
 
-/// Bounds of p = ln(ω_n/ω_s) and q = ln ζ, and of the scaled lag u = τ·ω_s.
-const BOX: f64 = 4.605_170_185_988_091; // ln 100
-/// Largest reported damping ratio (see the module doc) and ln of it.
+/// F(ω_n, ζ)/m: the mean squared residual of the best numerator for the denominator with
+/// natural frequency `natural_frequency_hz` and damping `damping_ratio` (for checks: the fit's
+/// own residual is the minimum of this over both).
+pub fn projected_residual(frf: &SampledFrf, model: FitModel, f_max: f64, static_gain: Option<f64>, natural_frequency_hz: f64, damping_ratio: f64) -> Result<f64> {
+    let fit = Fit::new(&frf.up_to(f_max)?, model, static_gain)?;
+    let theta = [math::ln(2.0 * PI * natural_frequency_hz / fit.ws), math::ln(damping_ratio)];
+    let p = fit.project(theta).ok_or_else(|| OlleyError::invalid_argument("second-order fit: degenerate samples"))?;
+    Ok(p.ss / fit.w.len() as f64)
+}
+
+/// Largest reported damping ratio (see the module doc).
 pub const ZETA_MAX: f64 = 5.0;
-const Q_MAX: f64 = 1.609_437_912_434_100_3; // ln 5
-const Q_MIN: f64 = -4.605_170_185_988_091; // ln 0.01
-const LAG_MAX: f64 = 10.0;
-/// Start grid: ω_n/ω_s and ζ (the lag starts at 0).
+/// Bounds of p = ln(ω_n/ω_s) (±ln 100) and q = ln ζ (ln 0.01 … ln 5).
+const P_MAX: f64 = 4.605_170_185_988_091;
+const Q_MIN: f64 = -4.605_170_185_988_091;
+const Q_MAX: f64 = 1.609_437_912_434_100_3;
+/// Start grid: ω_n/ω_s and ζ.
 const GRID_WN: [f64; 6] = [0.1, 0.18, 0.32, 0.56, 1.0, 1.8];
 const GRID_ZETA: [f64; 5] = [0.25, 0.5, 1.0, 2.0, 4.0];
-/// Levenberg–Marquardt descents, from the best local minima of the start grid.
+/// Newton descents, from the best local minima of the start grid, and their iterations.
 const STARTS: usize = 2;
-/// Levenberg–Marquardt iterations (upper bound; most fits stop far earlier).
-const MAX_ITER: usize = 40;
+const NEWTON_ITER: usize = 30;
+/// Finite-difference step in p and q (F is smooth; its rounding noise is ~1e-16 of Σ|H|²).
+const FD_STEP: f64 = 1e-4;
+/// Gauss–Newton polish iterations, run when the residual is at rounding level.
+const POLISH_ITER: usize = 6;
 
-/// Nonlinear parameters: p = ln(ω_n/ω_s), q = ln ζ, u = τ·ω_s (0 without a lag).
-type Theta = [f64; 3];
+/// Nonlinear parameters: p = ln(ω_n/ω_s), q = ln ζ.
+type Theta = [f64; 2];
 
 /// The data in scaled frequency w = f/f_last (s = j·w, |s| ≤ 1) and what is fitted.
 struct Fit {
@@ -121,9 +128,9 @@ struct Fit {
     first_free: usize,
     terms: usize,
     fixed_g0: f64,
-    /// Number of nonlinear parameters: 2, or 3 with the lag.
-    np: usize,
     hmax: f64,
+    /// Σ|H|².
+    hh: f64,
 }
 
 /// The numerator solved at one denominator (scaled coefficients) and F.
@@ -132,44 +139,24 @@ struct Projection {
     ss: f64,
 }
 
-/// The denominator at θ: d1 = 2ζ/ω̃_n, d2 = 1/ω̃_n² (scaled), u = τ·ω_s.
-struct Den {
-    d1: f64,
-    d2: f64,
-    u: f64,
-}
-
-impl Den {
-    fn of(theta: Theta) -> Self {
-        let inv_wn = math::exp(-theta[0]);
-        Den { d1: 2.0 * math::exp(theta[1]) * inv_wn, d2: inv_wn * inv_wn, u: theta[2] }
-    }
-
-    fn at(&self, w: f64) -> At {
-        let s = Complex64::new(0.0, w);
-        let den2 = Complex64::new(1.0 - self.d2 * w * w, self.d1 * w);
-        let lag = Complex64::new(1.0, self.u * w);
-        At { s, inv_d: Complex64::new(1.0, 0.0) / (den2 * lag), d2: den2, lag }
-    }
-}
-
-/// Per-sample quantities at θ: s, 1/D_total, D2 = 1 + d1·s + d2·s², 1 + u·s.
-struct At {
-    s: Complex64,
-    inv_d: Complex64,
-    d2: Complex64,
-    lag: Complex64,
+/// Scaled denominator coefficients d1 = 2ζ/ω̃_n, d2 = 1/ω̃_n² at θ.
+fn den(theta: Theta) -> (f64, f64) {
+    let inv_wn = math::exp(-theta[0]);
+    (2.0 * math::exp(theta[1]) * inv_wn, inv_wn * inv_wn)
 }
 
 impl Fit {
     fn new(part: &SampledFrf, model: FitModel, g0: Option<f64>) -> Result<Self> {
         let bad = |m: &str| Err(OlleyError::invalid_argument(format!("second-order fit: {m}")));
-        let terms = model.numerator_terms();
-        let np = 2;
+        let terms = match model {
+            FitModel::NoZero => 1,
+            FitModel::OneZero => 2,
+            FitModel::TwoZeros => 3,
+        };
         let first_free = usize::from(g0.is_some());
         // Real equations: two per sample, one at 0 Hz (H(0) is real); one more than unknowns.
         let rows: usize = part.freq_hz.iter().map(|&f| if f > 0.0 { 2 } else { 1 }).sum();
-        if rows < terms - first_free + np + 1 {
+        if rows < terms - first_free + 3 {
             return bad("too few samples for the model");
         }
         if let Some(g) = g0 {
@@ -187,203 +174,250 @@ impl Fit {
         }
         let f_last = part.freq_hz[part.freq_hz.len() - 1];
         let w = part.freq_hz.iter().map(|&f| f / f_last).collect();
-        Ok(Fit { w, h: part.h.clone(), ws: 2.0 * PI * f_last, first_free, terms, fixed_g0: g0.unwrap_or(0.0), np, hmax })
-    }
-
-    /// s^k/D at one sample.
-    fn column(x: &At, k: usize) -> Complex64 {
-        match k {
-            0 => x.inv_d,
-            1 => x.s * x.inv_d,
-            _ => x.s * x.s * x.inv_d,
-        }
+        let hh = part.h.iter().map(|z| z.norm_sqr()).sum();
+        Ok(Fit { w, h: part.h.clone(), ws: 2.0 * PI * f_last, first_free, terms, fixed_g0: g0.unwrap_or(0.0), hmax, hh })
     }
 
     fn free(&self) -> usize {
         self.terms - self.first_free
     }
 
-    /// Solves the numerator at θ; `None` when the linear problem is singular.
-    fn project(&self, theta: Theta) -> Option<Projection> {
-        let n = self.free();
+    /// The linear problem at θ for the free columns a_k = s^k/D: Gram matrix, right-hand side
+    /// ⟨a_k, y⟩ and ‖y‖², y = H − G0_fixed/D, from six sums (⟨u, v⟩ = Σ Re(ū·v)). With
+    /// D = α + jβ, q = 1/|D|², P = (α + jβ)·H: ⟨a_j, a_k⟩ = Σ q·w^(j+k)·Re j^(k−j),
+    /// ⟨a_0, H⟩ = Σ q·Re P, ⟨a_1, H⟩ = Σ q·w·Im P, ⟨a_2, H⟩ = −Σ q·w²·Re P.
+    fn normal(&self, theta: Theta) -> ([[f64; 3]; 3], [f64; 3], f64) {
+        let (d1, d2) = den(theta);
+        let (mut s0, mut s2, mut s4, mut r0, mut r1, mut r2) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+        for (&w, h) in self.w.iter().zip(&self.h) {
+            let (al, be) = (1.0 - d2 * w * w, d1 * w);
+            let q = 1.0 / (al * al + be * be);
+            let (pr, pi) = (al * h.re - be * h.im, al * h.im + be * h.re);
+            let w2 = w * w;
+            s0 += q;
+            s2 += q * w2;
+            s4 += q * w2 * w2;
+            r0 += q * pr;
+            r1 += q * w * pi;
+            r2 += q * w2 * pr;
+        }
+        // All three columns, then the free ones.
+        let gram_all = [[s0, 0.0, -s2], [0.0, s2, 0.0], [-s2, 0.0, s4]];
+        let g = self.fixed_g0;
+        let rhs_all = [r0 - g * s0, r1, -r2 + g * s2];
+        let yy = self.hh - 2.0 * g * r0 + g * g * s0;
+        let (o, n) = (self.first_free, self.free());
         let mut gram = [[0.0; 3]; 3];
         let mut rhs = [0.0; 3];
-        let den = Den::of(theta);
-        for (&w, &h) in self.w.iter().zip(&self.h) {
-            let x = den.at(w);
-            let y = h - x.inv_d * self.fixed_g0;
-            for j in 0..n {
-                let a = Self::column(&x, self.first_free + j);
-                for k in 0..=j {
-                    let b = Self::column(&x, self.first_free + k);
-                    gram[j][k] += a.re * b.re + a.im * b.im;
-                }
-                rhs[j] += a.re * y.re + a.im * y.im;
+        for j in 0..n {
+            for k in 0..n {
+                gram[j][k] = gram_all[o + j][o + k];
             }
+            rhs[j] = rhs_all[o + j];
         }
-        let coef = solve_symmetric(gram, rhs, n)?;
-        let mut ss = 0.0;
-        for (&w, &h) in self.w.iter().zip(&self.h) {
-            let x = den.at(w);
-            ss += (h - self.numerator_at(x.s, &coef) * x.inv_d).norm_sqr();
+        (gram, rhs, yy)
+    }
+
+    /// F at θ from the sums, ‖y‖² − bᵀG⁻¹b (for the search; ∞ when singular).
+    fn fast_ss(&self, theta: Theta) -> f64 {
+        let (gram, rhs, yy) = self.normal(theta);
+        match solve_symmetric(gram, rhs, self.free()) {
+            Some(c) => (yy - (0..self.free()).map(|j| c[j] * rhs[j]).sum::<f64>()).max(0.0),
+            None => f64::INFINITY,
         }
+    }
+
+    /// The numerator at θ and F from explicitly formed residuals (accurate at F ≈ 0).
+    fn project(&self, theta: Theta) -> Option<Projection> {
+        let (gram, rhs, _) = self.normal(theta);
+        let coef = solve_symmetric(gram, rhs, self.free())?;
+        let (d1, d2) = den(theta);
+        let ss: f64 = self.w.iter().zip(&self.h).map(|(&w, &h)| (h - self.model_at(w, d1, d2, &coef)).norm_sqr()).sum();
         ss.is_finite().then_some(Projection { coef, ss })
     }
 
-    /// Full numerator N(s) (fixed G0 plus the solved coefficients) at scaled s.
-    fn numerator_at(&self, s: Complex64, coef: &[f64; 3]) -> Complex64 {
+    /// N(s)/D(s) at scaled w.
+    fn model_at(&self, w: f64, d1: f64, d2: f64, coef: &[f64; 3]) -> Complex64 {
+        let s = Complex64::new(0.0, w);
         let mut num = Complex64::new(self.fixed_g0, 0.0);
         let mut sk = if self.first_free == 0 { Complex64::new(1.0, 0.0) } else { s };
         for &c in coef.iter().take(self.free()) {
             num += sk * c;
             sk *= s;
         }
-        num
+        num / Complex64::new(1.0 - d2 * w * w, d1 * w)
     }
 
-    /// Levenberg–Marquardt system at θ: (JᵀJ, Jᵀ·(−r)) with Kaufman's Jacobian
-    /// J = −(I − P)·∂M/∂θ (M the model with the numerator held, P the projector onto the
-    /// numerator columns). As r ⟂ range(P), Jᵀ(−r) = (∂M/∂θ)ᵀ·r.
-    fn normal_equations(&self, theta: Theta, pr: &Projection) -> ([[f64; 3]; 3], [f64; 3]) {
-        let (n, np, m) = (self.free(), self.np, self.w.len());
-        let den = Den::of(theta);
-        let (d1, d2) = (den.d1, den.d2);
-        let zero = Complex64::new(0.0, 0.0);
-        let mut g = vec![[zero; 3]; m];
-        let mut cols = vec![[zero; 3]; m];
-        let mut grad = [0.0; 3];
-        let mut ag = [[0.0; 3]; 3];
-        let mut gram = [[0.0; 3]; 3];
-        for i in 0..m {
-            let x = den.at(self.w[i]);
-            let model = self.numerator_at(x.s, &pr.coef) * x.inv_d;
-            let r = self.h[i] - model;
-            // ∂D2/∂p = −(d1·s + 2·d2·s²), ∂D2/∂q = d1·s, ∂(1 + u·s)/∂u = s; ∂M = −M·∂D/D.
-            g[i] = [
-                model * (x.s * d1 + x.s * x.s * (2.0 * d2)) / x.d2,
-                -(model * x.s * d1) / x.d2,
-                -(model * x.s) / x.lag,
-            ];
-            for k in 0..np {
-                grad[k] += g[i][k].re * r.re + g[i][k].im * r.im;
-            }
-            for j in 0..n {
-                let a = Self::column(&x, self.first_free + j);
-                cols[i][j] = a;
-                for k in 0..np {
-                    ag[j][k] += a.re * g[i][k].re + a.im * g[i][k].im;
-                }
-                for k in 0..=j {
-                    gram[j][k] += a.re * cols[i][k].re + a.im * cols[i][k].im;
-                }
-            }
-        }
-        // (I − P)·g_k = g_k − Σ_j a_j·c_jk with gram·c_k = ⟨a, g_k⟩.
-        let c: Vec<[f64; 3]> = (0..np).map(|k| solve_symmetric(gram, [ag[0][k], ag[1][k], ag[2][k]], n).unwrap_or([0.0; 3])).collect();
-        let mut jtj = [[0.0; 3]; 3];
-        for i in 0..m {
-            let mut pg = g[i];
-            for k in 0..np {
-                for j in 0..n {
-                    pg[k] -= cols[i][j] * c[k][j];
-                }
-            }
-            for k in 0..np {
-                for l in 0..=k {
-                    jtj[k][l] += pg[k].re * pg[l].re + pg[k].im * pg[l].im;
-                }
-            }
-        }
-        (jtj, grad)
+    fn clamp(theta: Theta) -> Theta {
+        [theta[0].clamp(-P_MAX, P_MAX), theta[1].clamp(Q_MIN, Q_MAX)]
     }
 
-    fn clamp(&self, theta: Theta) -> Theta {
-        let u = if self.np == 3 { theta[2].clamp(0.0, LAG_MAX) } else { 0.0 };
-        [theta[0].clamp(-BOX, BOX), theta[1].clamp(Q_MIN, Q_MAX), u]
-    }
-
-    /// θ minimising F: Levenberg–Marquardt from each local minimum of F on the start grid
-    /// (at most [`STARTS`], best first), keeping the best end point. One start is not enough:
-    /// with G0 fixed, F can have a second valley (a real pole traded for the zero).
+    /// θ minimising F (see the module doc).
     fn minimise(&self) -> Theta {
         let (nw, nz) = (GRID_WN.len(), GRID_ZETA.len());
-        let mut grid = vec![f64::INFINITY; nw * nz];
-        for (i, &wn) in GRID_WN.iter().enumerate() {
-            for (j, &z) in GRID_ZETA.iter().enumerate() {
-                if let Some(p) = self.project([math::ln(wn), math::ln(z), 0.0]) {
-                    grid[i * nz + j] = p.ss;
-                }
-            }
-        }
+        let at = |i: usize, j: usize| [math::ln(GRID_WN[i]), math::ln(GRID_ZETA[j])];
+        let grid: Vec<f64> = (0..nw * nz).map(|k| self.fast_ss(at(k / nz, k % nz))).collect();
         let local = |i: usize, j: usize| {
             let v = grid[i * nz + j];
             let nb = [(i.wrapping_sub(1), j), (i + 1, j), (i, j.wrapping_sub(1)), (i, j + 1)];
             v.is_finite() && nb.iter().all(|&(a, b)| a >= nw || b >= nz || grid[a * nz + b] >= v)
         };
-        let mut starts: Vec<(f64, usize, usize)> = (0..nw).flat_map(|i| (0..nz).map(move |j| (i, j))).filter(|&(i, j)| local(i, j)).map(|(i, j)| (grid[i * nz + j], i, j)).collect();
+        let mut starts: Vec<(f64, usize)> = (0..nw * nz).filter(|&k| local(k / nz, k % nz)).map(|k| (grid[k], k)).collect();
         starts.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let mut best: Option<(Theta, f64)> = None;
-        for &(_, i, j) in starts.iter().take(STARTS) {
-            let (theta, ss) = self.descend([math::ln(GRID_WN[i]), math::ln(GRID_ZETA[j]), 0.0]);
-            if best.is_none_or(|b| ss < b.1) {
-                best = Some((theta, ss));
+        let mut best = (at(0, 0), f64::INFINITY);
+        for &(_, k) in starts.iter().take(STARTS) {
+            let end = self.newton(at(k / nz, k % nz));
+            if end.1 < best.1 {
+                best = end;
             }
         }
-        best.map_or([0.0; 3], |b| b.0)
+        if best.1 <= 1e-8 * self.hh {
+            best.0 = self.polish(best.0);
+        }
+        best.0
     }
 
-    /// Levenberg–Marquardt inside the box from θ0: (θ, F).
-    fn descend(&self, theta0: Theta) -> (Theta, f64) {
-        let mut theta = theta0;
-        let Some(mut pr) = self.project(theta) else { return (theta, f64::INFINITY) };
-        let mut lambda = 1e-3;
-        let floor = 1e-30 * self.hmax * self.hmax * self.w.len() as f64;
-        for _ in 0..MAX_ITER {
-            if pr.ss <= floor {
-                break;
-            }
-            let (mut jtj, mut grad) = self.normal_equations(theta, &pr);
-            // Active set: a parameter on its bound with the descent direction (+grad) pointing
-            // out of the box is held there this iteration.
-            let (lo, hi) = (self.clamp([-1e300; 3]), self.clamp([1e300; 3]));
-            for k in 0..self.np {
-                if (theta[k] >= hi[k] && grad[k] > 0.0) || (theta[k] <= lo[k] && grad[k] < 0.0) {
-                    for l in 0..3 {
-                        jtj[k][l] = 0.0;
-                        jtj[l][k] = 0.0;
-                    }
-                    jtj[k][k] = 1.0;
-                    grad[k] = 0.0;
+    /// Newton descent on F inside the box from θ0: (θ, F). A coordinate on its bound with the
+    /// descent pointing outwards is held (active set).
+    fn newton(&self, theta0: Theta) -> (Theta, f64) {
+        let (mut theta, mut f0) = (theta0, self.fast_ss(theta0));
+        for _ in 0..NEWTON_ITER {
+            let (mut g, mut h) = self.derivatives(theta, f0);
+            for k in 0..2 {
+                let (lo, hi) = ([-P_MAX, Q_MIN][k], [P_MAX, Q_MAX][k]);
+                if (theta[k] >= hi && g[k] < 0.0) || (theta[k] <= lo && g[k] > 0.0) {
+                    g[k] = 0.0;
+                    h[k] = [0.0; 2];
+                    h[0][1 - k] = 0.0;
+                    h[1][k] = 0.0;
+                    h[k][k] = 1.0;
+                    h[1 - k][k] = 0.0;
                 }
             }
-            let mut improved = false;
-            while lambda < 1e12 {
-                let mut a = jtj;
-                for k in 0..self.np {
-                    a[k][k] *= 1.0 + lambda;
-                }
-                let Some(step) = solve_symmetric(a, grad, self.np) else {
-                    lambda *= 10.0;
-                    continue;
-                };
-                let trial = self.clamp([theta[0] + step[0], theta[1] + step[1], theta[2] + step[2]]);
-                match self.project(trial) {
-                    Some(p) if p.ss < pr.ss => {
-                        let moved = (0..3).map(|k| (trial[k] - theta[k]).abs()).fold(0.0, f64::max);
-                        let gain = pr.ss - p.ss;
-                        (theta, pr) = (trial, p);
-                        lambda = (lambda * 0.3).max(1e-12);
-                        improved = moved > 1e-10 && gain > 1e-10 * pr.ss;
-                        break;
-                    }
-                    _ => lambda *= 10.0,
-                }
+            // Shift the Hessian to positive definite: H + μI with μ ≥ −λ_min + 1e-6·scale.
+            let scale = h[0][0].abs().max(h[1][1].abs()).max(1e-300);
+            let half = 0.5 * (h[0][0] - h[1][1]);
+            let lmin = 0.5 * (h[0][0] + h[1][1]) - (half * half + h[0][1] * h[0][1]).sqrt();
+            let mu = if lmin < 1e-6 * scale { 1e-6 * scale - lmin } else { 0.0 };
+            let (a, b, d) = (h[0][0] + mu, h[0][1], h[1][1] + mu);
+            let det = a * d - b * b;
+            let mut step = [-(d * g[0] - b * g[1]) / det, -(a * g[1] - b * g[0]) / det];
+            let len = (step[0] * step[0] + step[1] * step[1]).sqrt();
+            if len > 1.0 {
+                step = [step[0] / len, step[1] / len];
             }
-            if !improved {
+            let mut accepted = None;
+            let mut t = 1.0;
+            for _ in 0..12 {
+                let trial = Self::clamp([theta[0] + t * step[0], theta[1] + t * step[1]]);
+                let f = self.fast_ss(trial);
+                if f < f0 {
+                    accepted = Some((trial, f));
+                    break;
+                }
+                t *= 0.5;
+            }
+            let Some((trial, f)) = accepted else { break };
+            let moved = (trial[0] - theta[0]).abs().max((trial[1] - theta[1]).abs());
+            let gain = f0 - f;
+            (theta, f0) = (trial, f);
+            if moved < 1e-9 || gain <= 1e-13 * f0 {
                 break;
             }
         }
-        (theta, pr.ss)
+        (theta, f0)
+    }
+
+    /// Central-difference gradient and Hessian of F at θ (F(θ) = f0 given).
+    fn derivatives(&self, theta: Theta, f0: f64) -> ([f64; 2], [[f64; 2]; 2]) {
+        let e = FD_STEP;
+        let f = |dp: f64, dq: f64| self.fast_ss([theta[0] + dp, theta[1] + dq]);
+        let (fp, fm, gp, gm) = (f(e, 0.0), f(-e, 0.0), f(0.0, e), f(0.0, -e));
+        let (fpp, fmm) = (f(e, e), f(-e, -e));
+        let g = [(fp - fm) / (2.0 * e), (gp - gm) / (2.0 * e)];
+        let hpq = (fpp + fmm - fp - fm - gp - gm + 2.0 * f0) / (2.0 * e * e);
+        (g, [[(fp - 2.0 * f0 + fm) / (e * e), hpq], [hpq, (gp - 2.0 * f0 + gm) / (e * e)]])
+    }
+
+    /// Gauss–Newton with Kaufman's Jacobian J = −(I − P)·∂M/∂θ on explicit residuals, for data
+    /// of the model's form (F at rounding level), where the sums' cancellation limits θ to ~1e-8.
+    fn polish(&self, theta0: Theta) -> Theta {
+        let Some(mut pr) = self.project(theta0) else { return theta0 };
+        let mut theta = theta0;
+        for _ in 0..POLISH_ITER {
+            let (jtj, grad) = self.gauss_newton_system(theta, &pr);
+            // Levenberg–Marquardt damping only when the plain step fails.
+            let mut next = None;
+            for lambda in [0.0, 1e-9, 1e-6, 1e-3, 1.0] {
+                let mut a = jtj;
+                a[0][0] *= 1.0 + lambda;
+                a[1][1] *= 1.0 + lambda;
+                let Some(step) = solve_symmetric(a, [grad[0], grad[1], 0.0], 2) else { continue };
+                let trial = Self::clamp([theta[0] + step[0], theta[1] + step[1]]);
+                if let Some(p) = self.project(trial).filter(|p| p.ss < pr.ss) {
+                    next = Some((trial, p));
+                    break;
+                }
+            }
+            let Some(n) = next else { break };
+            (theta, pr) = n;
+        }
+        theta
+    }
+
+    /// (JᵀJ, (∂M/∂θ)ᵀ·r): the Gauss–Newton system (as r ⟂ range P, −Jᵀr = (∂M/∂θ)ᵀ r).
+    fn gauss_newton_system(&self, theta: Theta, pr: &Projection) -> ([[f64; 3]; 3], [f64; 2]) {
+        let (d1, d2) = den(theta);
+        let (o, n) = (self.first_free, self.free());
+        let zero = Complex64::new(0.0, 0.0);
+        // Per sample: the derivative columns g_p, g_q and the free numerator columns a_j.
+        let mut cols: Vec<([Complex64; 2], [Complex64; 3])> = Vec::with_capacity(self.w.len());
+        let (mut grad, mut ag, mut gram) = ([0.0; 2], [[0.0; 2]; 3], [[0.0; 3]; 3]);
+        for (&w, &h) in self.w.iter().zip(&self.h) {
+            let s = Complex64::new(0.0, w);
+            let d = Complex64::new(1.0 - d2 * w * w, d1 * w);
+            let m = self.model_at(w, d1, d2, &pr.coef);
+            let r = h - m;
+            // ∂D/∂p = −(d1·s + 2·d2·s²), ∂D/∂q = d1·s; ∂M = −M·∂D/D.
+            let g = [m * (s * d1 + s * s * (2.0 * d2)) / d, -(m * s * d1) / d];
+            let mut a = [zero; 3];
+            let mut sk = Complex64::new(1.0, 0.0) / d;
+            for _ in 0..o {
+                sk *= s;
+            }
+            for j in 0..n {
+                a[j] = sk;
+                sk *= s;
+            }
+            for k in 0..2 {
+                grad[k] += g[k].re * r.re + g[k].im * r.im;
+                for j in 0..n {
+                    ag[j][k] += a[j].re * g[k].re + a[j].im * g[k].im;
+                }
+            }
+            for j in 0..n {
+                for k in 0..n {
+                    gram[j][k] += a[j].re * a[k].re + a[j].im * a[k].im;
+                }
+            }
+            cols.push((g, a));
+        }
+        let c: Vec<[f64; 3]> = (0..2).map(|k| solve_symmetric(gram, [ag[0][k], ag[1][k], ag[2][k]], n).unwrap_or([0.0; 3])).collect();
+        let mut jtj = [[0.0; 3]; 3];
+        for (g, a) in &cols {
+            let mut pg = *g;
+            for k in 0..2 {
+                for j in 0..n {
+                    pg[k] -= a[j] * c[k][j];
+                }
+            }
+            for k in 0..2 {
+                for l in 0..2 {
+                    jtj[k][l] += pg[k].re * pg[l].re + pg[k].im * pg[l].im;
+                }
+            }
+        }
+        (jtj, grad)
     }
 
     /// The fit at θ in physical units.
@@ -397,11 +431,10 @@ impl Fit {
         if !(g0 != 0.0) {
             return None;
         }
-        let wn = self.ws * math::exp(theta[0]);
         let t = |k: usize| if k < self.terms { n[k] / math::powi(self.ws, k as i32) / g0 } else { 0.0 };
         let fit = SecondOrderFit {
             static_gain: g0,
-            natural_frequency_hz: wn / (2.0 * PI),
+            natural_frequency_hz: self.ws * math::exp(theta[0]) / (2.0 * PI),
             damping_ratio: math::exp(theta[1]),
             numerator: [t(1), t(2)],
             at_damping_cap: theta[1] >= Q_MAX,
@@ -412,16 +445,10 @@ impl Fit {
     }
 }
 
-/// Solves the n × n symmetric system (lower triangle of `a` given) by Gaussian elimination
-/// without pivoting (the Gram matrices here are positive definite); `None` when singular.
+/// Solves the n × n symmetric positive definite system by Gaussian elimination without
+/// pivoting; `None` when (numerically) singular.
 fn solve_symmetric(a: [[f64; 3]; 3], b: [f64; 3], n: usize) -> Option<[f64; 3]> {
-    let mut m = [[0.0; 3]; 3];
-    for j in 0..n {
-        for k in 0..n {
-            m[j][k] = if k <= j { a[j][k] } else { a[k][j] };
-        }
-    }
-    let mut x = b;
+    let (mut m, mut x) = (a, b);
     let scale = (0..n).map(|j| m[j][j]).fold(0.0, f64::max);
     for j in 0..n {
         if !(m[j][j] > 1e-14 * scale) {
@@ -440,15 +467,4 @@ fn solve_symmetric(a: [[f64; 3]; 3], b: [f64; 3], n: usize) -> Option<[f64; 3]> 
         x[j] = (x[j] - s) / m[j][j];
     }
     x.iter().take(n).all(|v| v.is_finite()).then_some(x)
-}
-
-/// F(ω_n, ζ)/m: the mean squared residual of the best numerator for the denominator with
-/// natural frequency `natural_frequency_hz` and damping `damping_ratio` (for checks and
-/// diagnostics: the fit's own residual is the minimum of this over both).
-pub fn projected_residual(frf: &SampledFrf, model: FitModel, f_max: f64, static_gain: Option<f64>, natural_frequency_hz: f64, damping_ratio: f64) -> Result<f64> {
-    let part = frf.up_to(f_max)?;
-    let fit = Fit::new(&part, model, static_gain)?;
-    let theta = [math::ln(2.0 * PI * natural_frequency_hz / fit.ws), math::ln(damping_ratio), 0.0];
-    let p = fit.project(theta).ok_or_else(|| OlleyError::invalid_argument("second-order fit: degenerate samples"))?;
-    Ok(p.ss / fit.w.len() as f64)
 }

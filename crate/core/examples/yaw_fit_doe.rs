@@ -14,6 +14,9 @@ use olley_core::vehicle::Vehicle;
 use olley_core::optim::Problem;
 use std::collections::BTreeMap;
 
+#[path = "common/levy_sk_fit.rs"]
+mod levy_sk_fit;
+
 fn main() {
     let n: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(1024);
     let study = validate_one(&StudyFile::default_study()).unwrap();
@@ -63,6 +66,8 @@ fn main() {
             println!("  {k}: {c} fits, mean {:.1} us", t / c as f64);
         }
     }
+    let old_failed = fits.iter().filter(|(_, frf, _)| levy_sk_fit::levy_sk_one_zero(frf, FIT_MAX_HZ).is_err()).count();
+    println!("previous Levy + Sanathanan–Koerner fit on the same FRFs: {old_failed} of {} failed", fits.len());
     println!("{n} DOE designs; invalid by reason:");
     for (r, c) in &reasons {
         println!("  {c:>5}  {r}");

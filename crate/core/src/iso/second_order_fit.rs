@@ -308,7 +308,7 @@ impl Fit {
             }
             let mut accepted = None;
             let mut t = 1.0;
-            for _ in 0..12 {
+            for _ in 0..8 {
                 let trial = Self::clamp([theta[0] + t * step[0], theta[1] + t * step[1]]);
                 let f = self.fast_ss(trial);
                 if f < f0 {
@@ -321,7 +321,7 @@ impl Fit {
             let moved = (trial[0] - theta[0]).abs().max((trial[1] - theta[1]).abs());
             let gain = f0 - f;
             (theta, f0) = (trial, f);
-            if moved < 1e-9 || gain <= 1e-13 * f0 {
+            if moved < 1e-8 || gain <= 1e-10 * f0 {
                 break;
             }
         }

@@ -1,0 +1,97 @@
+//! The Levy + Sanathanan–Koerner second-order fit that main used before the variable-projection
+//! fit (verbatim from crate/core/src/iso/characteristic.rs at 6f46c33), kept only so that
+//! `yaw_fit_doe` can count its failures on the same designs. OneZero model, (f_n, ζ) or the error.
+use nalgebra::{DMatrix, DVector};
+use olley_core::{iso::characteristic::SampledFrf, math, OlleyError, Result};
+use rustfft::num_complex::Complex64;
+use std::f64::consts::PI;
+
+pub fn levy_sk_one_zero(frf: &SampledFrf, f_max: f64) -> Result<(f64, f64)> {
+    let part = frf.up_to(f_max)?;
+    let nn = 2;
+    let ws = 2.0 * PI * part.freq_hz[part.freq_hz.len() - 1];
+    let m = part.h.len();
+    let mut weight = vec![1.0; m];
+    let mut x = DVector::zeros(nn + 2);
+    for _ in 0..8 {
+        let mut a = DMatrix::zeros(2 * m, nn + 2);
+        let mut b = DVector::zeros(2 * m);
+        for i in 0..m {
+            let s = Complex64::new(0.0, 2.0 * PI * part.freq_hz[i] / ws);
+            let h = part.h[i];
+            let mut cols = Vec::with_capacity(nn + 2);
+            let mut sk = Complex64::new(1.0, 0.0);
+            for _ in 0..nn {
+                cols.push(sk); // N coefficients n0, n1, n2
+                sk *= s;
+            }
+            cols.push(-h * s);
+            cols.push(-h * s * s);
+            for (j, c) in cols.iter().enumerate() {
+                a[(2 * i, j)] = c.re * weight[i];
+                a[(2 * i + 1, j)] = c.im * weight[i];
+            }
+            b[2 * i] = h.re * weight[i];
+            b[2 * i + 1] = h.im * weight[i];
+        }
+        x = least_squares(a, b)?;
+        for i in 0..m {
+            let s = Complex64::new(0.0, 2.0 * PI * part.freq_hz[i] / ws);
+            let d = Complex64::new(1.0, 0.0) + s * x[nn] + s * s * x[nn + 1];
+            weight[i] = 1.0 / math::cabs(d).max(1e-12);
+        }
+    }
+    let (d1, d2) = (x[nn] / ws, x[nn + 1] / (ws * ws));
+    if !(d2 > 0.0 && d1 > 0.0) || x[0] == 0.0 {
+        return Err(OlleyError::invalid_argument(
+            "second-order fit: the response does not look like a stable second-order system",
+        ));
+    }
+    let wn = 1.0 / d2.sqrt();
+    Ok((wn / (2.0 * PI), d1 * wn / 2.0))
+}
+
+/// min ‖A·x − b‖ by modified Gram–Schmidt QR with one reorthogonalisation pass (stable for the
+/// few columns of these fits, and written out so that it rounds alike on every target: library
+/// SVD and products hand work to platform-dependent kernels); errors when A is rank deficient.
+fn least_squares(a: DMatrix<f64>, b: DVector<f64>) -> Result<DVector<f64>> {
+    let (m, n) = a.shape();
+    let dot = |u: &[f64], v: &[f64]| u.iter().zip(v).map(|(x, y)| x * y).sum::<f64>();
+    let mut q: Vec<Vec<f64>> = Vec::with_capacity(n);
+    let mut r = vec![vec![0.0; n]; n];
+    let mut scale = 0.0f64;
+    for j in 0..n {
+        let mut v: Vec<f64> = (0..m).map(|i| a[(i, j)]).collect();
+        scale = scale.max(dot(&v, &v).sqrt());
+        for _ in 0..2 {
+            for (i, qi) in q.iter().enumerate() {
+                let c = dot(qi, &v);
+                r[i][j] += c;
+                v.iter_mut().zip(qi).for_each(|(x, y)| *x -= c * y);
+            }
+        }
+        let norm = dot(&v, &v).sqrt();
+        if !(norm > 1e-13 * scale) {
+            return Err(OlleyError::invalid_argument("least-squares fit failed: too few or degenerate samples"));
+        }
+        r[j][j] = norm;
+        q.push(v.into_iter().map(|x| x / norm).collect());
+    }
+    let mut rhs: Vec<f64> = b.iter().copied().collect();
+    let mut c = vec![0.0; n];
+    for (i, qi) in q.iter().enumerate() {
+        c[i] = dot(qi, &rhs);
+        rhs.iter_mut().zip(qi).for_each(|(x, y)| *x -= c[i] * y);
+    }
+    let mut x = DVector::zeros(n);
+    for i in (0..n).rev() {
+        let s: f64 = (i + 1..n).map(|k| r[i][k] * x[k]).sum();
+        x[i] = (c[i] - s) / r[i][i];
+    }
+    if x.iter().all(|v: &f64| v.is_finite()) {
+        Ok(x)
+    } else {
+        Err(OlleyError::invalid_argument("least-squares fit failed: too few or degenerate samples"))
+    }
+}
+

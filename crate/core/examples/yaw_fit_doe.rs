@@ -66,8 +66,16 @@ fn main() {
             println!("  {k}: {c} fits, mean {:.1} us", t / c as f64);
         }
     }
-    let old_failed = fits.iter().filter(|(_, frf, _)| levy_sk_fit::levy_sk_one_zero(frf, FIT_MAX_HZ).is_err()).count();
-    println!("previous Levy + Sanathanan–Koerner fit on the same FRFs: {old_failed} of {} failed", fits.len());
+    let old: Vec<_> = fits.iter().map(|(_, frf, _)| levy_sk_fit::levy_sk_one_zero(frf, FIT_MAX_HZ)).collect();
+    println!("previous Levy + Sanathanan–Koerner fit on the same FRFs: {} of {} failed", old.iter().filter(|o| o.is_err()).count(), fits.len());
+    // Where both fit: how far apart (the previous fit minimised a reweighted linearised error).
+    let (mut dfn, mut dz) = (Vec::new(), Vec::new());
+    for (o, (_, _, f)) in old.iter().zip(&fits) {
+        if let (Ok((fn_old, z_old)), Ok(f)) = (o, f) {
+            dfn.push((f.natural_frequency_hz / fn_old - 1.0).abs());
+            dz.push((f.damping_ratio / z_old - 1.0).abs());
+        }
+    }
     println!("{n} DOE designs; invalid by reason:");
     for (r, c) in &reasons {
         println!("  {c:>5}  {r}");
@@ -82,6 +90,8 @@ fn main() {
             println!("  {name:<18} min {:.4}  p10 {:.4}  median {:.4}  p90 {:.4}  p99 {:.4}  max {:.4}", v[0], q(0.1), q(0.5), q(0.9), q(0.99), v[v.len() - 1]);
         }
     };
+    stat("|Δf_n|/f_n vs previous", dfn);
+    stat("|Δζ|/ζ vs previous", dz);
     stat("f_n (Hz)", ok.iter().map(|(_, f)| f.natural_frequency_hz).collect());
     stat("zeta", ok.iter().map(|(_, f)| f.damping_ratio).collect());
     stat("relative residual", ok.iter().map(|(_, f)| f.relative_residual).collect());

@@ -1,8 +1,10 @@
 //! The Levy + Sanathanan–Koerner second-order fit that main used before the variable-projection
-//! fit (verbatim from crate/core/src/iso/characteristic.rs at 6f46c33), kept only so that
+//! fit (verbatim from crate/core/src/iso/characteristic.rs at 6f46c33, on the same
+//! `least_squares`), kept only so that
 //! `yaw_fit_doe` can count its failures on the same designs. OneZero model, (f_n, ζ) or the error.
 use nalgebra::{DMatrix, DVector};
-use olley_core::{iso::characteristic::SampledFrf, math, OlleyError, Result};
+use olley_core::iso::characteristic::{least_squares, SampledFrf};
+use olley_core::{math, OlleyError, Result};
 use rustfft::num_complex::Complex64;
 use std::f64::consts::PI;
 
@@ -50,48 +52,3 @@ pub fn levy_sk_one_zero(frf: &SampledFrf, f_max: f64) -> Result<(f64, f64)> {
     let wn = 1.0 / d2.sqrt();
     Ok((wn / (2.0 * PI), d1 * wn / 2.0))
 }
-
-/// min ‖A·x − b‖ by modified Gram–Schmidt QR with one reorthogonalisation pass (stable for the
-/// few columns of these fits, and written out so that it rounds alike on every target: library
-/// SVD and products hand work to platform-dependent kernels); errors when A is rank deficient.
-fn least_squares(a: DMatrix<f64>, b: DVector<f64>) -> Result<DVector<f64>> {
-    let (m, n) = a.shape();
-    let dot = |u: &[f64], v: &[f64]| u.iter().zip(v).map(|(x, y)| x * y).sum::<f64>();
-    let mut q: Vec<Vec<f64>> = Vec::with_capacity(n);
-    let mut r = vec![vec![0.0; n]; n];
-    let mut scale = 0.0f64;
-    for j in 0..n {
-        let mut v: Vec<f64> = (0..m).map(|i| a[(i, j)]).collect();
-        scale = scale.max(dot(&v, &v).sqrt());
-        for _ in 0..2 {
-            for (i, qi) in q.iter().enumerate() {
-                let c = dot(qi, &v);
-                r[i][j] += c;
-                v.iter_mut().zip(qi).for_each(|(x, y)| *x -= c * y);
-            }
-        }
-        let norm = dot(&v, &v).sqrt();
-        if !(norm > 1e-13 * scale) {
-            return Err(OlleyError::invalid_argument("least-squares fit failed: too few or degenerate samples"));
-        }
-        r[j][j] = norm;
-        q.push(v.into_iter().map(|x| x / norm).collect());
-    }
-    let mut rhs: Vec<f64> = b.iter().copied().collect();
-    let mut c = vec![0.0; n];
-    for (i, qi) in q.iter().enumerate() {
-        c[i] = dot(qi, &rhs);
-        rhs.iter_mut().zip(qi).for_each(|(x, y)| *x -= c[i] * y);
-    }
-    let mut x = DVector::zeros(n);
-    for i in (0..n).rev() {
-        let s: f64 = (i + 1..n).map(|k| r[i][k] * x[k]).sum();
-        x[i] = (c[i] - s) / r[i][i];
-    }
-    if x.iter().all(|v: &f64| v.is_finite()) {
-        Ok(x)
-    } else {
-        Err(OlleyError::invalid_argument("least-squares fit failed: too few or degenerate samples"))
-    }
-}
-

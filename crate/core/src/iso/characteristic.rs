@@ -147,7 +147,7 @@ pub fn equivalent_time_lag(frf: &SampledFrf, f_hz: f64) -> Result<f64> {
 /// min ‖A·x − b‖ by modified Gram–Schmidt QR with one reorthogonalisation pass (stable for the
 /// few columns of these fits, and written out so that it rounds alike on every target: library
 /// SVD and products hand work to platform-dependent kernels); errors when A is rank deficient.
-fn least_squares(a: DMatrix<f64>, b: DVector<f64>) -> Result<DVector<f64>> {
+pub fn least_squares(a: DMatrix<f64>, b: DVector<f64>) -> Result<DVector<f64>> {
     let (m, n) = a.shape();
     let dot = |u: &[f64], v: &[f64]| u.iter().zip(v).map(|(x, y)| x * y).sum::<f64>();
     let mut q: Vec<Vec<f64>> = Vec::with_capacity(n);

@@ -76,7 +76,22 @@ pub trait CornerKinematics {
     /// The state at wheel travel `z` and rack travel `s`; an error outside the tabulated or
     /// reachable range names the limit.
     fn state(&self, z: f64, s: f64) -> Result<CornerState>;
+
+    /// The state and the wheel-centre path's curvature d²(wheel_centre)/dz² = d(d_wheel_centre)/dz.
+    /// Default: the central difference (ρ′(z + h) − ρ′(z − h))/2h, h = [`PATH_FD_STEP`]; tables
+    /// give the exact derivative of their interpolant instead.
+    fn state_with_curvature(&self, z: f64, s: f64) -> Result<(CornerState, [f64; 3])> {
+        let st = self.state(z, s)?;
+        let up = self.state(z + PATH_FD_STEP, s)?;
+        let dn = self.state(z - PATH_FD_STEP, s)?;
+        let h2 = 2.0 * PATH_FD_STEP;
+        let d = |k: usize| (up.d_wheel_centre[k] - dn.d_wheel_centre[k]) / h2;
+        Ok((st, [d(0), d(1), d(2)]))
+    }
 }
+
+/// Travel step of the default finite-difference path curvature (m).
+pub const PATH_FD_STEP: f64 = 1e-4;
 
 /// Linear compliance of one corner under contact-patch loads (SI: rad/N, rad/(N·m), N/m).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]

@@ -25,21 +25,49 @@ impl GridAxis {
         x >= self.start - slack && x <= self.end() + slack
     }
 
+    /// Cell index i and offset t ∈ [0, 1] of `x` (clamped to the grid), n ≥ 2.
+    fn cell(&self, x: f64) -> (usize, f64) {
+        let u = ((x - self.start) / self.step).clamp(0.0, (self.n - 1) as f64);
+        let i = (u.floor() as usize).min(self.n - 2);
+        (i, u - i as f64)
+    }
+
     /// Node indices and weights (4 entries, ghosts folded in) for the value at `x`.
     /// A single-node axis returns that node with weight 1.
     pub fn weights(&self, x: f64) -> [(usize, f64); 4] {
         if self.n < 2 {
-            return [(0, 1.0), (0, 0.0), (0, 0.0), (0, 0.0)];
+            return SINGLE;
         }
-        let u = ((x - self.start) / self.step).clamp(0.0, (self.n - 1) as f64);
-        let i = (u.floor() as usize).min(self.n - 2);
-        let t = u - i as f64;
+        let (i, t) = self.cell(x);
         let (t2, t3) = (t * t, t * t * t);
         let h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
         let h10 = t3 - 2.0 * t2 + t;
         let h01 = -2.0 * t3 + 3.0 * t2;
         let h11 = t3 - t2;
-        let w = [-0.5 * h10, h00 - 0.5 * h11, h01 + 0.5 * h10, 0.5 * h11];
+        self.fold(i, [-0.5 * h10, h00 - 0.5 * h11, h01 + 0.5 * h10, 0.5 * h11])
+    }
+
+    /// The weights of [`GridAxis::weights`] and of the interpolant's slope d/dx at `x`, on the
+    /// same nodes: the Hermite basis derivatives h00′ = 6t² − 6t, h10′ = 3t² − 4t + 1,
+    /// h01′ = −6t² + 6t, h11′ = 3t² − 2t, divided by the step. Within a cell the interpolant is
+    /// a cubic, so this is its exact derivative (one-sided at the grid ends). A single-node
+    /// axis has slope weight 0.
+    pub fn weights_and_slopes(&self, x: f64) -> ([(usize, f64); 4], [(usize, f64); 4]) {
+        if self.n < 2 {
+            return (SINGLE, [(0, 0.0); 4]);
+        }
+        let (i, t) = self.cell(x);
+        let t2 = t * t;
+        let d00 = (6.0 * t2 - 6.0 * t) / self.step;
+        let d10 = (3.0 * t2 - 4.0 * t + 1.0) / self.step;
+        let d01 = (-6.0 * t2 + 6.0 * t) / self.step;
+        let d11 = (3.0 * t2 - 2.0 * t) / self.step;
+        (self.weights(x), self.fold(i, [-0.5 * d10, d00 - 0.5 * d11, d01 + 0.5 * d10, 0.5 * d11]))
+    }
+
+    /// Weights `w` of nodes i−1, i, i+1, i+2 as (node, weight) pairs, a ghost node beyond either
+    /// end folded onto the two nodes it is extrapolated from.
+    fn fold(&self, i: usize, w: [f64; 4]) -> [(usize, f64); 4] {
         let mut out = [(i, w[1]), (i + 1, w[2]), (i, 0.0), (i + 1, 0.0)];
         // Node i−1 (ghost 2f_i − f_{i+1} below the first node).
         if i == 0 {
@@ -58,6 +86,9 @@ impl GridAxis {
         out
     }
 }
+
+/// The weights of a single-node axis.
+const SINGLE: [(usize, f64); 4] = [(0, 1.0), (0, 0.0), (0, 0.0), (0, 0.0)];
 
 #[cfg(test)]
 mod tests {
@@ -87,5 +118,30 @@ mod tests {
             let right = (eval(&ax, &q, node + h) - eval(&ax, &q, node)) / h;
             assert!((left - right).abs() < 1e-4);
         }
+    }
+
+    #[test]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+    fn slope_weights_are_the_derivative_of_the_interpolant() {
+        let ax = GridAxis { start: -0.1, step: 0.01, n: 21 };
+        let f: Vec<f64> = (0..21).map(|i| { let x = ax.node(i); x * x * x + crate::math::sin(9.0 * x) }).collect();
+        let slope = |x: f64| -> f64 { ax.weights_and_slopes(x).1.iter().map(|(i, w)| w * f[*i]).sum() };
+        // Exact for quadratics in the interior and linears up to the ends.
+        let q: Vec<f64> = (0..21).map(|i| ax.node(i) * ax.node(i)).collect();
+        for k in 0..=200 {
+            let x = -0.1 + 0.2 * k as f64 / 200.0;
+            let h = 1e-6;
+            let (xa, xb) = ((x - h).max(-0.1), (x + h).min(0.1));
+            let fd = (eval(&ax, &f, xb) - eval(&ax, &f, xa)) / (xb - xa);
+            assert!((slope(x) - fd).abs() < 1e-5 * (1.0 + fd.abs()), "x={x}: {} vs {fd}", slope(x));
+            let (w, _) = ax.weights_and_slopes(x);
+            assert_eq!(w, ax.weights(x));
+            if x > -0.09 && x < 0.09 {
+                let sq: f64 = ax.weights_and_slopes(x).1.iter().map(|(i, w)| w * q[*i]).sum();
+                assert!((sq - 2.0 * x).abs() < 1e-10, "x={x}: {sq}");
+            }
+        }
+        let one = GridAxis { start: 0.0, step: 1.0, n: 1 };
+        assert_eq!(one.weights_and_slopes(0.0).1.iter().map(|p| p.1).sum::<f64>(), 0.0);
     }
 }

@@ -141,23 +141,29 @@ impl CornerTable {
     }
 }
 
-impl CornerKinematics for CornerTable {
-    fn state(&self, z: f64, s: f64) -> Result<CornerState> {
-        self.check(z, s)?;
-        let wz = self.travel.weights(z);
-        let ws = self.rack.weights(s);
+impl CornerTable {
+    /// The packed fields and ARB pair at (z, s) with node weights `wz` × `ws`, and the travel
+    /// slope of `d_wheel_centre` with the slope weights `dz` (when given).
+    fn interpolate(&self, wz: &[(usize, f64); 4], ws: &[(usize, f64); 4], dz: Option<&[(usize, f64); 4]>) -> ([f64; FIELDS], (f64, f64), [f64; 3]) {
         let mut f = [0.0; FIELDS];
         let mut arb = (0.0, 0.0);
-        for &(is, a) in &ws {
+        let mut curv = [0.0; 3];
+        for &(is, a) in ws {
             if a == 0.0 {
                 continue;
             }
-            for &(iz, b) in &wz {
+            for (j, &(iz, b)) in wz.iter().enumerate() {
+                let k = is * self.travel.n + iz;
+                if let Some(dz) = dz {
+                    let db = a * dz[j].1;
+                    for (c, v) in curv.iter_mut().zip(&self.values[k][3..6]) {
+                        *c += db * v;
+                    }
+                }
                 let w = a * b;
                 if w == 0.0 {
                     continue;
                 }
-                let k = is * self.travel.n + iz;
                 for (acc, v) in f.iter_mut().zip(self.values[k].iter()) {
                     *acc += w * v;
                 }
@@ -165,7 +171,24 @@ impl CornerKinematics for CornerTable {
                 arb.1 += w * self.arb[k].1;
             }
         }
+        (f, arb, curv)
+    }
+}
+
+impl CornerKinematics for CornerTable {
+    fn state(&self, z: f64, s: f64) -> Result<CornerState> {
+        self.check(z, s)?;
+        let (f, arb, _) = self.interpolate(&self.travel.weights(z), &self.rack.weights(s), None);
         Ok(unpack(&f, arb))
+    }
+
+    /// The curvature is the exact travel derivative of the `d_wheel_centre` interpolant
+    /// (Σ a_s·b′_z·ρ′ over the same nodes, [`GridAxis::weights_and_slopes`]).
+    fn state_with_curvature(&self, z: f64, s: f64) -> Result<(CornerState, [f64; 3])> {
+        self.check(z, s)?;
+        let (wz, dz) = self.travel.weights_and_slopes(z);
+        let (f, arb, curv) = self.interpolate(&wz, &self.rack.weights(s), Some(&dz));
+        Ok((unpack(&f, arb), curv))
     }
 }
 
@@ -281,6 +304,10 @@ pub fn mirror_compliance(c: &AxleCompliance) -> AxleCompliance {
 impl CornerKinematics for AxleCharacteristics {
     fn state(&self, z: f64, s: f64) -> Result<CornerState> {
         self.left.state(z, s)
+    }
+
+    fn state_with_curvature(&self, z: f64, s: f64) -> Result<(CornerState, [f64; 3])> {
+        self.left.state_with_curvature(z, s)
     }
 }
 

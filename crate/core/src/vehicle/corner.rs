@@ -1,14 +1,12 @@
 //! One corner's geometry in body axes at a wheel travel and rack travel: the kinematics of the
 //! left-side solver, mirrored for a right corner, shifted to the sprung-CG origin, with the
-//! second derivative of the wheel-centre path the equations of motion need.
+//! second derivative of the wheel-centre path the equations of motion need
+//! ([`crate::suspension::CornerKinematics::state_with_curvature`]).
 
 use super::model::Corner;
 use crate::suspension::CornerState;
 use crate::Result;
 use nalgebra::Vector3;
-
-/// Step for the finite-difference second derivative of the wheel-centre path (m).
-const PATH_FD_STEP: f64 = 1e-4;
 
 /// What the equations of motion read from one corner.
 #[derive(Clone, Copy, Debug, Default)]
@@ -44,16 +42,14 @@ fn mirror(v: Vector3<f64>) -> Vector3<f64> {
 /// Kinematics take the contract's rack travel s (towards −y, see
 /// [`crate::suspension::characteristics`]): s = −rack for a left corner; the mirror image of the
 /// rack seen by a mirrored right corner moves the other way, so s = +rack there.
-fn state(c: &Corner, z: f64, rack: f64) -> Result<CornerState> {
-    c.kin.state(z, if c.mirrored { rack } else { -rack })
+fn state(c: &Corner, z: f64, rack: f64) -> Result<(CornerState, [f64; 3])> {
+    c.kin.state_with_curvature(z, if c.mirrored { rack } else { -rack })
 }
 
 /// The geometry of corner `c` at wheel travel `z` (m) and rack travel `rack` (m, body +y).
 pub fn geometry(c: &Corner, z: f64, rack: f64) -> Result<CornerGeometry> {
-    let s = state(c, z, rack)?;
-    let up = state(c, z + PATH_FD_STEP, rack)?;
-    let dn = state(c, z - PATH_FD_STEP, rack)?;
-    let ddwc = (v3(up.d_wheel_centre) - v3(dn.d_wheel_centre)) / (2.0 * PATH_FD_STEP);
+    let (s, curvature) = state(c, z, rack)?;
+    let ddwc = v3(curvature);
     let mut wc = v3(s.wheel_centre);
     let mut dwc = v3(s.d_wheel_centre);
     let mut dd = ddwc;

@@ -74,6 +74,12 @@ mod tests {
             assert!((exp(x) - x.exp()).abs() <= 4.0 * f64::EPSILON * x.exp());
         }
         assert_eq!(powi(2.0, 10), 1024.0);
+        // sin_cos is bit-identical to sin and cos (same reduction and kernels): callers may mix them.
+        for i in -200_000..200_000 {
+            let x = i as f64 * 1.37e-4 + if i % 7 == 0 { 1e6 } else { 0.0 };
+            let (s, c) = sin_cos(x);
+            assert_eq!((s.to_bits(), c.to_bits()), (sin(x).to_bits(), cos(x).to_bits()), "x = {x}");
+        }
         assert_eq!(powi(2.0, -2), 0.25);
         assert_eq!(powi(3.0, 0), 1.0);
     }

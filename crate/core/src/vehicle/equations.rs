@@ -10,7 +10,7 @@
 use super::corner::{geometry, CornerGeometry};
 use super::model::{ix, DamperLaw, State, Vehicle, RELAXATION_FLOOR, SLIP_SPEED_FLOOR};
 use super::stops;
-use crate::math::{atan, cos, sin};
+use crate::math::{atan, sin_cos};
 use crate::tyre::TyreInput;
 use crate::{OlleyError, Result};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
@@ -60,16 +60,38 @@ pub struct Frame {
 pub type Mat10 = SMatrix<f64, 10, 10>;
 pub type Vec10 = SVector<f64, 10>;
 
+/// Sines and cosines of the ZYX Euler angles (roll φ, pitch θ, yaw ψ), evaluated once per state
+/// and shared by the rotation and the Euler kinematics.
+#[derive(Clone, Copy, Debug)]
+pub struct EulerTrig {
+    pub sf: f64,
+    pub cf: f64,
+    pub st: f64,
+    pub ct: f64,
+    pub sp: f64,
+    pub cp: f64,
+}
+
+impl EulerTrig {
+    pub fn of(phi: f64, theta: f64, psi: f64) -> Self {
+        let ((sf, cf), (st, ct), (sp, cp)) = (sin_cos(phi), sin_cos(theta), sin_cos(psi));
+        EulerTrig { sf, cf, st, ct, sp, cp }
+    }
+
+    /// Rotation body → earth R = R_z(ψ)·R_y(θ)·R_x(φ).
+    pub fn rotation(&self) -> Matrix3<f64> {
+        let EulerTrig { sf, cf, st, ct, sp, cp } = *self;
+        Matrix3::new(
+            cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf,
+            sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf,
+            -st, ct * sf, ct * cf,
+        )
+    }
+}
+
 /// Rotation body → earth for ZYX Euler angles (roll φ, pitch θ, yaw ψ).
 pub fn rotation(phi: f64, theta: f64, psi: f64) -> Matrix3<f64> {
-    let (sf, cf) = (sin(phi), cos(phi));
-    let (st, ct) = (sin(theta), cos(theta));
-    let (sp, cp) = (sin(psi), cos(psi));
-    Matrix3::new(
-        cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf,
-        sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf,
-        -st, ct * sf, ct * cf,
-    )
+    EulerTrig::of(phi, theta, psi).rotation()
 }
 
 /// Adds a point on a body-fixed path to the equations: its mass `m` at `r` with path tangent
@@ -120,6 +142,9 @@ pub struct Assembly {
     pub geo: [CornerGeometry; 4],
     pub slip_rate: [f64; 4],
     pub spin_accel: [f64; 4],
+    /// The Euler angles' sines and cosines and the rotation body → earth at `x`.
+    pub trig: EulerTrig,
+    pub rot: Matrix3<f64>,
 }
 
 impl Vehicle {
@@ -134,7 +159,8 @@ impl Vehicle {
         let (phi, theta, psi) = (x[ix::EUL], x[ix::EUL + 1], x[ix::EUL + 2]);
         let v = Vector3::new(x[ix::VEL], x[ix::VEL + 1], x[ix::VEL + 2]);
         let w = Vector3::new(x[ix::OMEGA], x[ix::OMEGA + 1], x[ix::OMEGA + 2]);
-        let rot = rotation(phi, theta, psi);
+        let trig = EulerTrig::of(phi, theta, psi);
+        let rot = trig.rotation();
         let g_body = rot.transpose() * Vector3::new(0.0, 0.0, -self.g);
         let rack = rack_travel(self, inp.steer);
 
@@ -178,23 +204,17 @@ impl Vehicle {
             frame.damper_vel[i] = vd;
             // Tyre, first pass: at the kinematic steer.
             patch[i] = self.patch(i, x, inp, contact, body, &cg);
-            first[i] = self.tyre_pass(i, x, &patch[i], &rot, cg.steer, 0.0);
+            first[i] = self.tyre_pass(i, x, &patch[i], &rot, cg.steer, 0.0, false);
         }
         let rack_defl = self.rack_deflection(&rot, &first);
         for (i, c) in self.corners.iter().enumerate() {
             let cg = &geo[i];
             // Second pass: with the compliance steer and camber of the first pass' forces.
             let (mut steer, mut t) = (cg.steer, first[i]);
-            if first[i].loaded {
-                let k = &c.compliance;
-                let side = if c.mirrored { -1.0 } else { 1.0 };
-                let f = &first[i];
-                steer = cg.steer - k.toe_per_fy * f.fy - side * k.toe_per_fx * f.fx - k.toe_per_mz * f.mz;
-                if let (Some(rc), true) = (&self.steering_compliance, i < 2) {
-                    steer += rc.steer(i, rack_defl);
-                }
-                let dlean = k.camber_per_fy * f.fy + k.camber_per_mz * f.mz;
-                t = self.tyre_pass(i, x, &patch[i], &rot, steer, dlean);
+            if patch[i].loaded() {
+                let dlean;
+                (steer, dlean) = self.compliance_steer(i, cg.steer, &first[i], rack_defl);
+                t = self.tyre_pass(i, x, &patch[i], &rot, steer, dlean, true);
             }
             let f_body = rot.transpose() * t.force_world;
             add_path_point(&mut mass, &mut rhs, 0.0, &cg.p, &cg.dp, i, &f_body);
@@ -219,7 +239,7 @@ impl Vehicle {
             rhs[6 + l] -= kb * d * geo[l].arb_ratio;
             rhs[6 + r] += kb * d * geo[r].arb_ratio;
         }
-        Ok(Assembly { mass, rhs, frame, geo, slip_rate, spin_accel })
+        Ok(Assembly { mass, rhs, frame, geo, slip_rate, spin_accel, trig, rot })
     }
 
     /// State derivative ẋ = f(x, inputs); also returns the instant's observables.
@@ -231,13 +251,11 @@ impl Vehicle {
             message: "not positive definite".into(),
         })?;
         let ud = chol.solve(&asm.rhs);
-        let (phi, theta, psi) = (x[ix::EUL], x[ix::EUL + 1], x[ix::EUL + 2]);
-        let rot = rotation(phi, theta, psi);
         let v = Vector3::new(x[ix::VEL], x[ix::VEL + 1], x[ix::VEL + 2]);
-        let pd = rot * v;
+        let pd = asm.rot * v;
         let (p, q, r) = (x[ix::OMEGA], x[ix::OMEGA + 1], x[ix::OMEGA + 2]);
-        let (sf, cf, ct) = (sin(phi), cos(phi), cos(theta));
-        let tt = sin(theta) / ct;
+        let EulerTrig { sf, cf, st, ct, .. } = asm.trig;
+        let tt = st / ct;
         dx[ix::POS] = pd.x;
         dx[ix::POS + 1] = pd.y;
         dx[ix::POS + 2] = pd.z;
@@ -287,8 +305,13 @@ struct TyrePass {
     /// Kinematic slip angle (rad) and forward speed of the force point in the wheel plane (m/s).
     alpha_kin: f64,
     vx: f64,
-    /// The tyre carries horizontal force (on the ground with horizontal forces on).
-    loaded: bool,
+}
+
+impl Patch {
+    /// The tyre carries horizontal force: on the ground with horizontal forces on.
+    fn loaded(&self) -> bool {
+        self.ground && self.fz > 0.0
+    }
 }
 
 impl Vehicle {
@@ -307,19 +330,21 @@ impl Vehicle {
 
     /// The tyre forces of corner `i` at road-wheel steer `steer` and extra lean `dlean`; the
     /// lateral force follows the lagged slip state, the heading sets the force directions and
-    /// the kinematic slip the lag drives towards.
-    fn tyre_pass(&self, i: usize, x: &State, pt: &Patch, rot: &Matrix3<f64>, steer: f64, dlean: f64) -> TyrePass {
+    /// the kinematic slip the lag drives towards (computed only on the `final_pass` of a loaded
+    /// tyre: a loaded first pass is always followed by a second one).
+    fn tyre_pass(&self, i: usize, x: &State, pt: &Patch, rot: &Matrix3<f64>, steer: f64, dlean: f64, final_pass: bool) -> TyrePass {
         let c = &self.corners[i];
-        let head = rot * Vector3::new(cos(steer), sin(steer), 0.0);
+        let (ss, cs) = sin_cos(steer);
+        let head = rot * Vector3::new(cs, ss, 0.0);
         let hn = (head.x * head.x + head.y * head.y).sqrt();
         let ef = Vector3::new(head.x / hn, head.y / hn, 0.0);
         let el = Vector3::new(-ef.y, ef.x, 0.0);
         let vx = pt.vp_world.dot(&ef);
         let vy = pt.vp_world.dot(&el);
         let vref = vx.abs().max(SLIP_SPEED_FLOOR);
-        let alpha_kin = atan(-vy / vref);
-        if !pt.ground || pt.fz <= 0.0 {
-            return TyrePass { force_world: Vector3::new(0.0, 0.0, pt.fz), alpha_kin, vx, ..Default::default() };
+        let alpha_kin = || atan(-vy / vref);
+        if !pt.loaded() {
+            return TyrePass { force_world: Vector3::new(0.0, 0.0, pt.fz), alpha_kin: alpha_kin(), vx, ..Default::default() };
         }
         // Effective rolling radius: the static loaded radius (a real tyre's barely changes
         // with deflection; the instantaneous loaded radius would turn bounce into slip).
@@ -328,7 +353,23 @@ impl Vehicle {
         let input = TyreInput { fz: pt.fz, kappa, alpha: c.signs.alpha * x[ix::SLIP + i], gamma: c.signs.gamma * (pt.lean + dlean), vx };
         let f = c.tyre.forces(&input);
         let force_world = ef * f.fx + el * f.fy + Vector3::new(0.0, 0.0, pt.fz);
-        TyrePass { force_world, mz: f.mz * c.signs.mz, fy: f.fy, fx: f.fx, alpha_kin, vx, loaded: true }
+        // A loaded first pass is always followed by a second one, whose slip the lag uses.
+        let alpha_kin = if final_pass { alpha_kin() } else { 0.0 };
+        TyrePass { force_world, mz: f.mz * c.signs.mz, fy: f.fy, fx: f.fx, alpha_kin, vx }
+    }
+
+    /// Road-wheel steer and extra lean (rad) of corner `i` under the first-pass forces `f` and the
+    /// rack deflection `rack_defl` (m): δ = δ_kin − c_δFy·Fy − s·c_δFx·Fx − c_δMz·Mz + (∂δ/∂r)·Δr
+    /// (s = −1 on a mirrored corner, rack term on the front only), Δγ = c_γFy·Fy + c_γMz·Mz.
+    fn compliance_steer(&self, i: usize, kin_steer: f64, f: &TyrePass, rack_defl: f64) -> (f64, f64) {
+        let c = &self.corners[i];
+        let k = &c.compliance;
+        let side = if c.mirrored { -1.0 } else { 1.0 };
+        let mut steer = kin_steer - k.toe_per_fy * f.fy - side * k.toe_per_fx * f.fx - k.toe_per_mz * f.mz;
+        if let (Some(rc), true) = (&self.steering_compliance, i < 2) {
+            steer += rc.steer(i, rack_defl);
+        }
+        (steer, k.camber_per_fy * f.fy + k.camber_per_mz * f.mz)
     }
 
     /// Rack deflection (m, +y) under the first-pass front tyre loads; 0 for a rigid column.

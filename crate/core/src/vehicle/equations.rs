@@ -62,7 +62,7 @@ pub type Vec10 = SVector<f64, 10>;
 
 /// Sines and cosines of the ZYX Euler angles (roll φ, pitch θ, yaw ψ), evaluated once per state
 /// and shared by the rotation and the Euler kinematics.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default)]
 pub struct EulerTrig {
     pub sf: f64,
     pub cf: f64,
@@ -135,6 +135,7 @@ pub fn rack_travel(veh: &Vehicle, steer: f64) -> f64 {
 }
 
 /// Mass matrix, right-hand side and observables of the generalised speeds at state `x`.
+#[derive(Default)]
 pub struct Assembly {
     pub mass: Mat10,
     pub rhs: Vec10,
@@ -155,17 +156,27 @@ impl Vehicle {
 
     /// [`Vehicle::assemble`] with a given tyre contact model.
     pub fn assemble_with(&self, x: &State, inp: &Inputs, contact: Contact) -> Result<Assembly> {
+        let mut asm = Assembly::default();
+        self.assemble_into(x, inp, contact, &mut asm)?;
+        Ok(asm)
+    }
+
+    /// [`Vehicle::assemble_with`] into `asm` (every field overwritten): the state derivative
+    /// fills its own instead of moving a 2 kB result around.
+    fn assemble_into(&self, x: &State, inp: &Inputs, contact: Contact, asm: &mut Assembly) -> Result<()> {
+        let Assembly { mass, rhs, frame, geo, slip_rate, spin_accel, trig, rot } = asm;
         let pos = Vector3::new(x[ix::POS], x[ix::POS + 1], x[ix::POS + 2]);
         let (phi, theta, psi) = (x[ix::EUL], x[ix::EUL + 1], x[ix::EUL + 2]);
         let v = Vector3::new(x[ix::VEL], x[ix::VEL + 1], x[ix::VEL + 2]);
         let w = Vector3::new(x[ix::OMEGA], x[ix::OMEGA + 1], x[ix::OMEGA + 2]);
-        let trig = EulerTrig::of(phi, theta, psi);
-        let rot = trig.rotation();
+        *trig = EulerTrig::of(phi, theta, psi);
+        *rot = trig.rotation();
+        let rot = &*rot;
         let g_body = rot.transpose() * Vector3::new(0.0, 0.0, -self.g);
         let rack = rack_travel(self, inp.steer);
 
-        let mut mass = Mat10::zeros();
-        let mut rhs = Vec10::zeros();
+        *mass = Mat10::zeros();
+        *rhs = Vec10::zeros();
         let mb = self.body_mass;
         for k in 0..3 {
             mass[(k, k)] = mb;
@@ -174,13 +185,10 @@ impl Vehicle {
         rhs.fixed_rows_mut::<3>(0).copy_from(&(mb * g_body - mb * w.cross(&v)));
         rhs.fixed_rows_mut::<3>(3).copy_from(&(-w.cross(&(self.inertia * w))));
 
-        let mut frame = Frame::default();
-        let mut geo = [CornerGeometry::default(); 4];
-        let mut slip_rate = [0.0; 4];
-        let mut spin_accel = [0.0; 4];
+        *frame = Frame::default();
         let drive = self.speed_gain * (inp.speed - v.x);
         let n_driven = self.corners.iter().filter(|c| c.driven).count().max(1) as f64;
-        let body = (&rot, &pos, &v, &w);
+        let body = (rot, &pos, &v, &w);
         let mut patch = [Patch::default(); 4];
         let mut first = [TyrePass::default(); 4];
         for (i, c) in self.corners.iter().enumerate() {
@@ -190,7 +198,7 @@ impl Vehicle {
             geo[i] = cg;
             // Unsprung point mass on its path.
             let b = w.cross(&v) + w.cross(&w.cross(&cg.wc)) + 2.0 * zd * w.cross(&cg.dwc) + zd * zd * cg.ddwc;
-            add_path_point(&mut mass, &mut rhs, c.mass, &cg.wc, &cg.dwc, i, &(c.mass * (g_body - b)));
+            add_path_point(mass, rhs, c.mass, &cg.wc, &cg.dwc, i, &(c.mass * (g_body - b)));
             // Suspension forces on the travel coordinate.
             let defl = c.spring_design_length - cg.spring_length;
             let f_spring = c.spring_rate * (c.spring_free_length - cg.spring_length) + stops::force(&c.bump_stop, &c.rebound_stop, defl);
@@ -204,9 +212,9 @@ impl Vehicle {
             frame.damper_vel[i] = vd;
             // Tyre, first pass: at the kinematic steer.
             patch[i] = self.patch(i, x, inp, contact, body, &cg);
-            first[i] = self.tyre_pass(i, x, &patch[i], &rot, cg.steer, 0.0, false);
+            first[i] = self.tyre_pass(i, x, &patch[i], rot, cg.steer, 0.0, false);
         }
-        let rack_defl = self.rack_deflection(&rot, &first);
+        let rack_defl = self.rack_deflection(rot, &first);
         for (i, c) in self.corners.iter().enumerate() {
             let cg = &geo[i];
             // Second pass: with the compliance steer and camber of the first pass' forces.
@@ -214,10 +222,10 @@ impl Vehicle {
             if patch[i].loaded() {
                 let dlean;
                 (steer, dlean) = self.compliance_steer(i, cg.steer, &first[i], rack_defl);
-                t = self.tyre_pass(i, x, &patch[i], &rot, steer, dlean, true);
+                t = self.tyre_pass(i, x, &patch[i], rot, steer, dlean, true);
             }
             let f_body = rot.transpose() * t.force_world;
-            add_path_point(&mut mass, &mut rhs, 0.0, &cg.p, &cg.dp, i, &f_body);
+            add_path_point(mass, rhs, 0.0, &cg.p, &cg.dp, i, &f_body);
             let mz_body = rot.transpose() * Vector3::new(0.0, 0.0, t.mz);
             for k in 0..3 {
                 rhs[3 + k] += mz_body[k];
@@ -239,12 +247,13 @@ impl Vehicle {
             rhs[6 + l] -= kb * d * geo[l].arb_ratio;
             rhs[6 + r] += kb * d * geo[r].arb_ratio;
         }
-        Ok(Assembly { mass, rhs, frame, geo, slip_rate, spin_accel, trig, rot })
+        Ok(())
     }
 
     /// State derivative ẋ = f(x, inputs); also returns the instant's observables.
     pub fn derivatives(&self, x: &State, inp: &Inputs, dx: &mut State) -> Result<Frame> {
-        let mut asm = self.assemble(x, inp)?;
+        let mut asm = Assembly::default();
+        self.assemble_into(x, inp, Contact { horizontal: self.ground_forces, bilateral: false }, &mut asm)?;
         let chol = asm.mass.cholesky().ok_or_else(|| OlleyError::Diverged {
             what: "mass matrix".into(),
             at: 0.0,

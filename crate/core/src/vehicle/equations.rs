@@ -254,12 +254,11 @@ impl Vehicle {
     pub fn derivatives(&self, x: &State, inp: &Inputs, dx: &mut State) -> Result<Frame> {
         let mut asm = Assembly::default();
         self.assemble_into(x, inp, Contact { horizontal: self.ground_forces, bilateral: false }, &mut asm)?;
-        let chol = asm.mass.cholesky().ok_or_else(|| OlleyError::Diverged {
+        let ud = super::spd::solve(&asm.mass, &asm.rhs).ok_or_else(|| OlleyError::Diverged {
             what: "mass matrix".into(),
             at: 0.0,
             message: "not positive definite".into(),
         })?;
-        let ud = chol.solve(&asm.rhs);
         let v = Vector3::new(x[ix::VEL], x[ix::VEL + 1], x[ix::VEL + 2]);
         let pd = asm.rot * v;
         let (p, q, r) = (x[ix::OMEGA], x[ix::OMEGA + 1], x[ix::OMEGA + 2]);

@@ -12,6 +12,7 @@ pub mod integrate;
 pub mod model;
 pub mod observe;
 pub mod parts;
+pub mod spd;
 pub mod spec;
 pub mod steering;
 pub mod stops;

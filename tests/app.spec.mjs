@@ -60,6 +60,25 @@ async function provides(page, method, payload) {
   }, [method, payload]);
 }
 
+/** The run record as the app keeps it (web/src/ui/store.ts): { generation, state } or null. */
+async function storedRun(page) {
+  return page.evaluate(() => new Promise((resolve, reject) => {
+    const req = indexedDB.open('olley', 1);
+    req.onupgradeneeded = () => req.result.createObjectStore('runs');
+    req.onerror = () => reject(req.error);
+    req.onsuccess = () => {
+      const db = req.result;
+      if (!db.objectStoreNames.contains('runs')) return db.close(), resolve(null);
+      const get = db.transaction('runs', 'readonly').objectStore('runs').get('current');
+      get.onerror = () => (db.close(), reject(get.error));
+      get.onsuccess = () => {
+        db.close();
+        resolve(get.result ? { generation: get.result.generation, state: get.result.state } : null);
+      };
+    };
+  }));
+}
+
 async function firstDesignColumn(page) {
   return page.$$eval('[data-testid="comparison-table"] tbody tr', (rows) => rows.map((r) => r.children[1]?.textContent ?? ''));
 }
@@ -195,6 +214,10 @@ describe('app', () => {
     await tid(s.page, 'run-tab').click();
     await tid(s.page, 'run').click();
     await s.page.waitForFunction(() => /generation [2-5]\/6/.test(document.querySelector('[data-testid="progress"]')?.textContent ?? ''), null, { timeout: RUN_TIMEOUT });
+    // The page shows a generation only once its checkpoint is stored: what a reload resumes from.
+    const shown = Number(/generation (\d)\/6/.exec(await tid(s.page, 'progress').textContent())[1]);
+    const stored = await storedRun(s.page);
+    assert.ok(stored && stored.generation >= shown, `shown ${shown}, stored ${JSON.stringify(stored)}`);
     await s.page.reload();
     await engineText(s.page);
     await tid(s.page, 'run-tab').click();

@@ -111,12 +111,12 @@ export class RunView implements View {
     this.state.running = false;
     this.abort = null;
     this.updateButtons();
+    await this.saving;
     if (!result) {
       this.text.textContent = `The run stopped: ${failure}`;
       this.doneBox.replaceChildren(notice('error', `The run failed: ${failure}`));
       return;
     }
-    await this.saving;
     const rec = await loadRun();
     if (rec) await saveRun({ ...rec, state: result.cancelled ? 'cancelled' : 'done', generation: result.generation, savedAt: Date.now() });
     this.state.setResults(result);
@@ -127,17 +127,21 @@ export class RunView implements View {
       result.cancelled ? `Cancelled after generation ${result.generation}: ${result.pareto.length} Pareto designs kept. ` : `Run finished: ${result.pareto.length} Pareto designs. `, show));
   }
 
-  private save(rec: RunRecord): void {
-    this.saving = this.saving.then(() => saveRun(rec));
+  /** Queues `rec` behind the earlier writes, then runs `after` once it is stored. */
+  private save(rec: RunRecord, after: () => void): void {
+    this.saving = this.saving.then(() => saveRun(rec)).catch(() => undefined).then(after);
   }
 
   private progress(p: RunProgress, study: Study): void {
     // ETA from the evaluations still planned at the recent rate (DOE and generations alike).
     const left = p.evaluations_per_s > 0 ? (p.planned_evaluations - p.evaluations) / p.evaluations_per_s : null;
-    this.bar.value = p.generation / Math.max(1, p.generations);
-    this.text.textContent = `generation ${p.generation}/${p.generations} · ETA ${eta(left)} · ${fmt(p.evaluations_per_s, 3)} evaluations/s · ${p.evaluations} evaluations`;
     if (p.stats) this.stats.push(p.stats);
-    this.save({ study, checkpoint: p.checkpoint, generation: p.generation, generations: p.generations, state: 'running', savedAt: Date.now() });
+    // "generation g" appears only once g's checkpoint is in IndexedDB, so a reload at any time
+    // resumes from at least the generation on screen (the text used to run ahead of the write).
+    this.save({ study, checkpoint: p.checkpoint, generation: p.generation, generations: p.generations, state: 'running', savedAt: Date.now() }, () => {
+      this.bar.value = p.generation / Math.max(1, p.generations);
+      this.text.textContent = `generation ${p.generation}/${p.generations} · ETA ${eta(left)} · ${fmt(p.evaluations_per_s, 3)} evaluations/s · ${p.evaluations} evaluations`;
+    });
     void this.drawLive(p, study);
   }
 

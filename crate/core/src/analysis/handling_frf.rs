@@ -215,17 +215,11 @@ pub fn fit_levy(pts: &[(f64, C64)]) -> Option<(f64, f64)> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::analysis::equivalent_damping::equivalent_coefficient;
-    use crate::analysis::linearise::linearise;
-    use crate::vehicle::default::default_vehicle;
-    use crate::vehicle::Vehicle;
 
     #[test]
     #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn grid_read_outs_match_the_direct_ones() {
-        let mut veh = Vehicle::for_straight_running(&default_vehicle()).unwrap();
-        let lin = linearise(&mut veh, 80.0 / 3.6).unwrap();
-        let c: [f64; 4] = std::array::from_fn(|i| equivalent_coefficient(&veh.corners[i].damper, 0.0));
+        let (lin, c) = crate::analysis::default_car_at_80_kmh();
         let frf = HandlingFrf::new(&lin, &c);
         let grid = HandlingGrid::new(&frf);
         let (a, b) = (grid.rms_roll_gain(), rms_roll_gain(&frf));

@@ -238,13 +238,7 @@ mod tests {
     #[test]
     #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn the_vehicle_model_has_an_accurate_modal_form() {
-        use crate::analysis::equivalent_damping::equivalent_coefficient;
-        use crate::analysis::linearise::linearise;
-        use crate::vehicle::default::default_vehicle;
-        use crate::vehicle::Vehicle;
-        let mut veh = Vehicle::for_straight_running(&default_vehicle()).unwrap();
-        let lin = linearise(&mut veh, 80.0 / 3.6).unwrap();
-        let c: [f64; 4] = std::array::from_fn(|i| equivalent_coefficient(&veh.corners[i].damper, 0.0));
+        let (lin, c) = crate::analysis::default_car_at_80_kmh();
         // A(c): the matrix the evaluation uses. A0 (no dampers): a stress case, body modes with
         // ζ ≈ 1e-3, where at resonance even the Hessenberg solve is only good to ≈ 1e-10.
         for (a, slack) in [(lin.a(&c), 1e-10), (lin.a0.clone(), 1e-8)] {

@@ -42,6 +42,49 @@ fn compliance_json_carries_values_with_units() {
 }
 
 #[test]
+fn compliance_json_adds_the_steering_column_share_on_the_front_only() {
+    let front = |vehicle: Option<&std::path::Path>| -> serde_json::Value {
+        let mut args = vec!["compliance".to_string(), "--axle".into(), "front".into()];
+        if let Some(p) = vehicle {
+            args.extend(["--vehicle".into(), p.display().to_string()]);
+        }
+        let out = olley(&args.iter().map(String::as_str).collect::<Vec<_>>());
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let base = front(None);
+    let col = &base["steering_column"];
+    assert_eq!(col["toe_per_fy"]["unit"], "deg/kN");
+    assert_eq!(col["toe_per_mz"]["unit"], "deg/(kN*m)");
+    // An aligning moment steers the wheel with it (toe-out on the left); trail: Fy outboard toes in.
+    assert!(col["toe_per_mz"]["value"].as_f64().unwrap() < 0.0);
+    assert!(col["toe_per_fy"]["value"].as_f64().unwrap() > 0.0);
+    let rear: serde_json::Value = serde_json::from_slice(&olley(&["compliance", "--axle", "rear"]).stdout).unwrap();
+    assert!(rear["steering_column"].is_null());
+
+    // Twice the column stiffness halves the column's share and leaves the bushings' alone;
+    // without a column stiffness (rigid steering) there is no share.
+    let dir = std::env::temp_dir().join(format!("olley-col-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut v: serde_json::Value = serde_json::from_slice(&olley(&["vehicle", "default"]).stdout).unwrap();
+    let k = v["steering"]["column_stiffness"].as_f64().unwrap();
+    assert_eq!(col["column_stiffness"]["value"].as_f64().unwrap(), k);
+    v["steering"]["column_stiffness"] = serde_json::json!(2.0 * k);
+    let stiff = dir.join("stiff.json");
+    std::fs::write(&stiff, v.to_string()).unwrap();
+    let twice = front(Some(&stiff));
+    for key in ["toe_per_fy", "toe_per_fx", "toe_per_mz"] {
+        let (a, b) = (col[key]["value"].as_f64().unwrap(), twice["steering_column"][key]["value"].as_f64().unwrap());
+        assert!((a - 2.0 * b).abs() <= 1e-9 * a.abs(), "{key}: {a} vs 2 × {b}");
+        assert_eq!(base[key], twice[key], "{key}: bushing compliance changed");
+    }
+    v["steering"].as_object_mut().unwrap().remove("column_stiffness");
+    let rigid = dir.join("rigid.json");
+    std::fs::write(&rigid, v.to_string()).unwrap();
+    assert!(front(Some(&rigid))["steering_column"].is_null());
+}
+
+#[test]
 fn bad_input_is_one_line_on_stderr_and_exit_2() {
     let dir = std::env::temp_dir().join(format!("olley-kin-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

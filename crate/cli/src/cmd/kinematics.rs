@@ -3,8 +3,10 @@
 
 use super::{input_error, load_vehicle, CliError, CliResult};
 use clap::Args;
+use olley_core::analysis::column_compliance::column_compliance;
 use olley_core::suspension::report::{sweep, travels, KcPoint};
 use olley_core::suspension::{compliance, corner::Corner, Axle, Side};
+use olley_core::vehicle::VehicleSpec;
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -74,24 +76,49 @@ pub fn kinematics(a: KinematicsArgs) -> CliResult {
     Ok(())
 }
 
+/// rad/N (or rad/(N·m)) → deg/kN (or deg/(kN·m)).
+fn deg_per_kn(x: f64) -> f64 {
+    x.to_degrees() * 1e3
+}
+
+fn quantity(value: f64, unit: &str) -> serde_json::Value {
+    serde_json::json!({ "value": value, "unit": unit })
+}
+
+/// The steering column's share of the front toe compliance (null on the rear or with a rigid
+/// steering); the values above hold the rack fixed, so the two add.
+fn steering_column(spec: &VehicleSpec, ax: Axle) -> Result<serde_json::Value, CliError> {
+    let column = match ax {
+        Axle::Front => column_compliance(spec)?,
+        Axle::Rear => None,
+    };
+    let (Some(c), Some(k_c)) = (column, spec.steering.column_stiffness) else { return Ok(serde_json::Value::Null) };
+    Ok(serde_json::json!({
+        "conditions": "steering wheel held: toe added by the rack's deflection against the column (steering.column_stiffness), same loads; add it to the values above",
+        "column_stiffness": quantity(k_c, "N*m/rad"),
+        "toe_per_fy": quantity(deg_per_kn(c.toe_per_fy), "deg/kN"),
+        "toe_per_fx": quantity(deg_per_kn(c.toe_per_fx), "deg/kN"),
+        "toe_per_mz": quantity(deg_per_kn(c.toe_per_mz), "deg/(kN*m)"),
+    }))
+}
+
 pub fn compliance(a: ComplianceArgs) -> CliResult {
     let ax = axle(&a.axle)?;
     let spec = load_vehicle(a.vehicle.as_deref())?;
     let corner = Corner::from_spec(&spec, ax, Side::Left)?;
     let c = compliance::corner_compliance(&spec, &corner)?;
-    let deg_per_kn = |x: f64| x.to_degrees() * 1e3;
-    let q = |value: f64, unit: &str| serde_json::json!({ "value": value, "unit": unit });
     let json = serde_json::json!({
         "axle": a.axle,
         "side": "left",
         "conditions": "design position, wheel travel held, unit loads at the contact patch; Fy towards +y (outboard on the left wheel), Fx forward, Mz about +z",
-        "toe_per_fy": q(deg_per_kn(c.toe_per_fy), "deg/kN"),
-        "camber_per_fy": q(deg_per_kn(c.camber_per_fy), "deg/kN"),
-        "toe_per_fx": q(deg_per_kn(c.toe_per_fx), "deg/kN"),
-        "toe_per_mz": q(deg_per_kn(c.toe_per_mz), "deg/(kN*m)"),
-        "camber_per_mz": q(deg_per_kn(c.camber_per_mz), "deg/(kN*m)"),
-        "lateral_stiffness": q(c.lateral_stiffness * 1e-3, "N/mm"),
-        "longitudinal_stiffness": q(c.longitudinal_stiffness * 1e-3, "N/mm"),
+        "toe_per_fy": quantity(deg_per_kn(c.toe_per_fy), "deg/kN"),
+        "camber_per_fy": quantity(deg_per_kn(c.camber_per_fy), "deg/kN"),
+        "toe_per_fx": quantity(deg_per_kn(c.toe_per_fx), "deg/kN"),
+        "toe_per_mz": quantity(deg_per_kn(c.toe_per_mz), "deg/(kN*m)"),
+        "camber_per_mz": quantity(deg_per_kn(c.camber_per_mz), "deg/(kN*m)"),
+        "lateral_stiffness": quantity(c.lateral_stiffness * 1e-3, "N/mm"),
+        "longitudinal_stiffness": quantity(c.longitudinal_stiffness * 1e-3, "N/mm"),
+        "steering_column": steering_column(&spec, ax)?,
     });
     let s = serde_json::to_string_pretty(&json).map_err(|e| CliError::Io(e.to_string()))?;
     super::write_stdout(&format!("{s}\n"))?;

@@ -1,6 +1,8 @@
 //! Linear analysis of the full vehicle about straight running: state-space linearisation, modes,
-//! handling FRFs and frequency-domain ride; closed-form half-car and quarter-car references.
+//! handling FRFs, frequency-domain ride and the steering column's compliance steer; closed-form
+//! half-car and quarter-car references.
 
+pub mod column_compliance;
 pub mod equivalent_damping;
 pub mod frf;
 pub mod half_car;

@@ -133,3 +133,33 @@ fn bad_study_files_fail_with_the_field_path_and_exit_2() {
     assert_eq!(none.status.code(), Some(1));
     let _ = std::fs::remove_dir_all(&base);
 }
+
+/// Issue 7, acceptance (a), on the full default study (1024 DOE + 100 × 100, linear mode; about
+/// 10 s natively on two cores): Pareto designs better than the original in every handling
+/// objective, each at no more penalty. Checked from the Pareto set itself, and against the
+/// `acceptance` summary the run reports.
+#[test]
+fn default_study_improves_on_the_original_in_every_handling_objective() {
+    let base = tmp("default");
+    std::fs::create_dir_all(&base).unwrap();
+    let file = base.join("study.json");
+    std::fs::write(&file, init(&[])).unwrap();
+    let out = run_study(&file, &base.join("out"), "2", &[]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let r: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(base.join("out/results.json")).unwrap()).unwrap();
+    assert_eq!(r["evaluations"], 1024 + 100 * 100);
+    let handling: Vec<usize> = r["acceptance"]["objectives"].as_array().unwrap().iter().map(|k| k.as_u64().unwrap() as usize).collect();
+    let ids: Vec<&str> = handling.iter().map(|&k| r["study"]["objectives"][k]["metric"].as_str().unwrap()).collect();
+    assert_eq!(ids, ["rms_roll_gain", "yaw_phase_0p2hz_deg", "yaw_phase_0p6hz_deg", "lat_acc_phase_1hz_deg", "yaw_gain_ratio"]);
+    let (o, v0) = (&r["original"]["objectives"], r["original"]["penalty"].as_f64().unwrap());
+    let better = r["pareto"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|d| d["penalty"].as_f64().unwrap() <= v0)
+        .filter(|d| handling.iter().all(|&k| d["objectives"][k].as_f64().unwrap() < o[k].as_f64().unwrap()))
+        .count();
+    assert!(better >= 1, "no Pareto design beats the original in every handling objective");
+    assert_eq!(r["acceptance"]["strict"].as_u64().unwrap() as usize, better);
+    let _ = std::fs::remove_dir_all(&base);
+}

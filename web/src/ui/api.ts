@@ -49,13 +49,15 @@ export interface StudyConstraint {
   upper?: number;
   target: number;
 }
+/** How the penalty V ranks designs (docs/study.md, "Constraint handling"). */
+export type ConstraintHandling = 'reference_level' | 'penalty' | 'feasibility_first';
 export interface StudyAlgorithm {
   optimizer?: 'rm_meda' | 'nsga2';
   doe_size: number;
   population: number;
   generations: number;
   clusters?: number;
-  constraint_handling?: 'penalty' | 'feasibility_first';
+  constraint_handling?: ConstraintHandling;
   seed: number;
 }
 

@@ -1,7 +1,7 @@
 //! Constraint handling and the total order every selection in this module uses.
 //!
 //! Every design gets a *rank* (front index, 0 best) and, inside its front, ties are broken by
-//! penalty and crowding. Two methods (documented in docs/optimizer.md):
+//! penalty and crowding. Three methods (documented in docs/optimizer.md):
 //!
 //! * [`ConstraintHandling::Penalty`] — the paper's soft-constraint method (section 5: "non-dominant
 //!   solution with minimal violation of constraint or minimal penalty values will be selected").
@@ -11,6 +11,14 @@
 //! * [`ConstraintHandling::FeasibilityFirst`] — Deb's rules (Deb 2000; NSGA-II's constrained
 //!   domination): feasible designs are sorted by Pareto dominance; every infeasible design ranks
 //!   below all feasible ones, ordered by V alone (equal V share a front).
+//! * [`ConstraintHandling::ReferenceLevel`] — an ε-level comparison (Takahama & Sakai, "Constrained
+//!   optimization by the ε constrained differential evolution", IEEE CEC 2006) with ε fixed at a
+//!   reference design's V: designs with V ≤ ε are *acceptable* and are sorted by Pareto dominance
+//!   on (objectives…, V) — V stays under pressure as one more criterion (the constraint-as-
+//!   objective idea, Coello 2000) — and crowding on the same points keeps the front spread along
+//!   V. Designs above ε rank below, ordered by V alone. Why: when no design can meet every
+//!   band (V > 0 everywhere), `Penalty` with many objectives, whose whole pool is one front,
+//!   keeps only the least-V designs and loses every trade-off between V and the objectives.
 //!
 //! Invalid designs (failed evaluation, non-finite values — see [`Evaluation::sanitised`]) rank
 //! below every valid design under both methods, in one last front, in their original order; they
@@ -28,21 +36,51 @@ pub enum ConstraintHandling {
     Penalty,
     /// Deb's feasibility-first rules.
     FeasibilityFirst,
+    /// Acceptable when V ≤ a reference level ε; dominance and crowding on (objectives…, V).
+    ReferenceLevel,
+}
+
+/// A constraint method with its acceptance level ε (read by [`ConstraintHandling::ReferenceLevel`]
+/// only; a plain method converts with ε = 0).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ranking {
+    pub method: ConstraintHandling,
+    pub level: f64,
+}
+
+impl From<ConstraintHandling> for Ranking {
+    fn from(method: ConstraintHandling) -> Self {
+        Self { method, level: 0.0 }
+    }
+}
+
+impl Ranking {
+    fn acceptable(&self, e: &Evaluation) -> bool {
+        match self.method {
+            ConstraintHandling::Penalty => true,
+            ConstraintHandling::FeasibilityFirst => e.penalty == 0.0,
+            ConstraintHandling::ReferenceLevel => e.penalty <= self.level,
+        }
+    }
+
+    /// The point dominance and crowding see: the objectives, with V appended for an acceptable
+    /// design under `ReferenceLevel`.
+    fn point(&self, e: &Evaluation) -> Vec<f64> {
+        let mut p = e.objectives.clone();
+        if self.method == ConstraintHandling::ReferenceLevel && e.is_valid() && self.acceptable(e) {
+            p.push(e.penalty);
+        }
+        p
+    }
 }
 
 /// Fronts of a set of evaluations under a constraint method, best first (indices into `evals`).
-pub fn fronts(evals: &[&Evaluation], method: ConstraintHandling) -> Vec<Vec<usize>> {
+pub fn fronts(evals: &[&Evaluation], ranking: impl Into<Ranking>) -> Vec<Vec<usize>> {
+    let r = ranking.into();
     let (valid, invalid): (Vec<usize>, Vec<usize>) = (0..evals.len()).partition(|&i| evals[i].is_valid());
-    let mut out = match method {
-        ConstraintHandling::Penalty => sort_subset(evals, &valid),
-        ConstraintHandling::FeasibilityFirst => {
-            let (feasible, infeasible): (Vec<usize>, Vec<usize>) =
-                valid.iter().partition(|&&i| evals[i].penalty == 0.0);
-            let mut f = sort_subset(evals, &feasible);
-            f.extend(penalty_levels(evals, &infeasible));
-            f
-        }
-    };
+    let (acceptable, rest): (Vec<usize>, Vec<usize>) = valid.iter().partition(|&&i| r.acceptable(evals[i]));
+    let mut out = sort_subset(evals, &acceptable, &r);
+    out.extend(penalty_levels(evals, &rest));
     if !invalid.is_empty() {
         out.push(invalid);
     }
@@ -50,8 +88,9 @@ pub fn fronts(evals: &[&Evaluation], method: ConstraintHandling) -> Vec<Vec<usiz
 }
 
 /// Non-dominated fronts of a subset, mapped back to indices of `evals`.
-fn sort_subset(evals: &[&Evaluation], subset: &[usize]) -> Vec<Vec<usize>> {
-    let pts: Vec<&[f64]> = subset.iter().map(|&i| evals[i].objectives.as_slice()).collect();
+fn sort_subset(evals: &[&Evaluation], subset: &[usize], r: &Ranking) -> Vec<Vec<usize>> {
+    let owned: Vec<Vec<f64>> = subset.iter().map(|&i| r.point(evals[i])).collect();
+    let pts: Vec<&[f64]> = owned.iter().map(Vec::as_slice).collect();
     super::sorting::non_dominated_fronts(&pts)
         .into_iter()
         .map(|f| f.into_iter().map(|j| subset[j]).collect())
@@ -85,9 +124,10 @@ pub enum Truncation {
 /// last front cut down. Under the penalty method the last front keeps its smallest-V members
 /// first; crowding reduces only the group tied at the cut-off V (for unconstrained problems:
 /// the whole front). Returns indices and their ranks.
-pub fn select(evals: &[&Evaluation], n: usize, method: ConstraintHandling, trunc: Truncation) -> Vec<(usize, usize)> {
+pub fn select(evals: &[&Evaluation], n: usize, ranking: impl Into<Ranking>, trunc: Truncation) -> Vec<(usize, usize)> {
+    let r = ranking.into();
     let mut chosen = Vec::with_capacity(n);
-    for (rank, front) in fronts(evals, method).into_iter().enumerate() {
+    for (rank, front) in fronts(evals, r).into_iter().enumerate() {
         let room = n - chosen.len();
         if room == 0 {
             break;
@@ -96,22 +136,24 @@ pub fn select(evals: &[&Evaluation], n: usize, method: ConstraintHandling, trunc
             chosen.extend(front.into_iter().map(|i| (i, rank)));
             continue;
         }
-        chosen.extend(cut_front(evals, &front, room, trunc).into_iter().map(|i| (i, rank)));
+        chosen.extend(cut_front(evals, &front, room, &r, trunc).into_iter().map(|i| (i, rank)));
     }
     chosen
 }
 
-/// Keeps `room` members of one front: least V first, crowding among those tied at the cut.
-fn cut_front(evals: &[&Evaluation], front: &[usize], room: usize, trunc: Truncation) -> Vec<usize> {
+/// Keeps `room` members of one front: least V first, crowding among those tied at the cut. An
+/// acceptable front under `ReferenceLevel` is cut by crowding alone (V is one of its criteria).
+fn cut_front(evals: &[&Evaluation], front: &[usize], room: usize, r: &Ranking, trunc: Truncation) -> Vec<usize> {
     if !evals[front[0]].is_valid() {
         return front[..room].to_vec();
     }
-    let mut by_v = front.to_vec();
-    by_v.sort_by(|&a, &b| evals[a].penalty.total_cmp(&evals[b].penalty).then(a.cmp(&b)));
-    let cut_v = evals[by_v[room - 1]].penalty;
-    let mut keep: Vec<usize> = by_v.iter().copied().filter(|&i| evals[i].penalty < cut_v).collect();
-    let tied: Vec<usize> = front.iter().copied().filter(|&i| evals[i].penalty == cut_v).collect();
-    let pts: Vec<&[f64]> = evals.iter().map(|e| e.objectives.as_slice()).collect();
+    let (mut keep, tied) = if r.method == ConstraintHandling::ReferenceLevel && r.acceptable(evals[front[0]]) {
+        (Vec::new(), front.to_vec())
+    } else {
+        least_penalty_first(evals, front, room)
+    };
+    let owned: Vec<Vec<f64>> = evals.iter().map(|e| r.point(e)).collect();
+    let pts: Vec<&[f64]> = owned.iter().map(Vec::as_slice).collect();
     let want = room - keep.len();
     match trunc {
         Truncation::Recomputed => keep.extend(super::sorting::reduce_by_crowding(&pts, &tied, want)),
@@ -126,3 +168,17 @@ fn cut_front(evals: &[&Evaluation], front: &[usize], room: usize, trunc: Truncat
     keep.sort_unstable();
     keep
 }
+
+/// The members of `front` whose V is below the cut-off V of the `room` smallest, and the members
+/// tied at that cut-off (among which crowding decides).
+fn least_penalty_first(evals: &[&Evaluation], front: &[usize], room: usize) -> (Vec<usize>, Vec<usize>) {
+    let mut by_v = front.to_vec();
+    by_v.sort_by(|&a, &b| evals[a].penalty.total_cmp(&evals[b].penalty).then(a.cmp(&b)));
+    let cut_v = evals[by_v[room - 1]].penalty;
+    let keep = by_v.iter().copied().filter(|&i| evals[i].penalty < cut_v).collect();
+    (keep, front.iter().copied().filter(|&i| evals[i].penalty == cut_v).collect())
+}
+
+#[cfg(test)]
+#[path = "constraint_tests.rs"]
+mod tests;

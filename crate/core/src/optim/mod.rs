@@ -17,7 +17,7 @@ pub mod rng;
 pub mod sobol;
 pub mod sorting;
 
-pub use constraint::ConstraintHandling;
+pub use constraint::{ConstraintHandling, Ranking};
 pub use optimizer::{preselect, Algorithm, Optimizer, OptimizerConfig};
 pub use population::{GenerationReport, Individual};
 pub use problem::{evaluate_batch, Evaluation, Problem};

@@ -6,7 +6,7 @@
 //! thread; evaluations run in parallel but are collected in order, so results do not depend on
 //! the thread count.
 
-use super::constraint::{self, ConstraintHandling, Truncation};
+use super::constraint::{self, ConstraintHandling, Ranking, Truncation};
 use super::nsga2::{self, Nsga2Config};
 use super::population::{GenerationReport, Individual};
 use super::problem::{evaluate_batch, validate_problem, Evaluation, Problem};
@@ -31,21 +31,33 @@ pub struct OptimizerConfig {
     /// Population size N (also offspring per generation).
     pub population: usize,
     pub constraints: ConstraintHandling,
+    /// The acceptance level ε of [`ConstraintHandling::ReferenceLevel`] (a study sets it to the
+    /// original design's V); ignored by the other methods.
+    #[serde(default)]
+    pub penalty_level: f64,
     pub seed: u64,
 }
 
 impl OptimizerConfig {
     /// RM-MEDA with the paper's defaults (K = 5).
     pub fn rm_meda(population: usize, seed: u64) -> Self {
-        Self { algorithm: Algorithm::RmMeda(RmMedaConfig::default()), population, constraints: ConstraintHandling::Penalty, seed }
+        Self { algorithm: Algorithm::RmMeda(RmMedaConfig::default()), population, constraints: ConstraintHandling::Penalty, penalty_level: 0.0, seed }
     }
 
     /// NSGA-II with pymoo's defaults.
     pub fn nsga2(population: usize, seed: u64) -> Self {
-        Self { algorithm: Algorithm::Nsga2(Nsga2Config::default()), population, constraints: ConstraintHandling::Penalty, seed }
+        Self { algorithm: Algorithm::Nsga2(Nsga2Config::default()), population, constraints: ConstraintHandling::Penalty, penalty_level: 0.0, seed }
+    }
+
+    /// The constraint method with its level.
+    pub fn ranking(&self) -> Ranking {
+        Ranking { method: self.constraints, level: self.penalty_level }
     }
 
     fn validate(&self) -> Result<()> {
+        if !(self.penalty_level >= 0.0 && self.penalty_level.is_finite()) {
+            return Err(OlleyError::validation("penalty_level", "must be finite and ≥ 0"));
+        }
         if self.population < 2 {
             return Err(OlleyError::validation("population", "must be at least 2"));
         }
@@ -173,7 +185,7 @@ impl Optimizer {
             Algorithm::Nsga2(_) => Truncation::OneShot,
         };
         let evals: Vec<&Evaluation> = pool.iter().map(|i| &i.evaluation).collect();
-        let picked = constraint::select(&evals, self.config.population, self.config.constraints, trunc);
+        let picked = constraint::select(&evals, self.config.population, self.config.ranking(), trunc);
         let mut slots: Vec<Option<Individual>> = pool.into_iter().map(Some).collect();
         picked
             .into_iter()
@@ -188,9 +200,9 @@ impl Optimizer {
 
 /// The study's preselection: indices of the `n` best of a pool ("non-dominated rank, then least
 /// penalty", crowding among ties), under a constraint method.
-pub fn preselect(evaluations: &[Evaluation], n: usize, method: ConstraintHandling) -> Vec<usize> {
+pub fn preselect(evaluations: &[Evaluation], n: usize, ranking: impl Into<Ranking>) -> Vec<usize> {
     let refs: Vec<&Evaluation> = evaluations.iter().collect();
-    let mut idx: Vec<usize> = constraint::select(&refs, n.min(refs.len()), method, Truncation::Recomputed).into_iter().map(|(i, _)| i).collect();
+    let mut idx: Vec<usize> = constraint::select(&refs, n.min(refs.len()), ranking, Truncation::Recomputed).into_iter().map(|(i, _)| i).collect();
     idx.sort_unstable();
     idx
 }

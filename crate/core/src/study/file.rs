@@ -151,7 +151,7 @@ pub enum Optimizer {
 }
 
 /// The study file's `constraint_handling` is the optimizer's own enum (same snake_case names:
-/// `penalty`, `feasibility_first`), so the two cannot drift apart.
+/// `penalty`, `feasibility_first`, `reference_level`), so the two cannot drift apart.
 pub use crate::optim::ConstraintHandling;
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -201,7 +201,9 @@ impl StudyFile {
                 population: 100,
                 generations: 100,
                 clusters: 5,
-                constraint_handling: ConstraintHandling::Penalty,
+                // The paper's `penalty` keeps only least-V designs when no design meets every band
+                // (docs/study.md, "Constraint handling"); this keeps those and the trade-offs.
+                constraint_handling: ConstraintHandling::ReferenceLevel,
                 seed: 1,
             },
         }

@@ -4,7 +4,8 @@
 //! 1. evaluate the original design;
 //! 2. the DOE over the enabled variables, in chunks of one population;
 //! 3. the initial population preselected from the DOE (non-dominated rank, then least penalty —
-//!    the optimizer's own selection) and one optimizer generation per step, with statistics;
+//!    the optimizer's own selection, under `reference_level` with the original's V as the
+//!    acceptance level) and one optimizer generation per step, with statistics;
 //! 4. the result: Pareto set re-evaluated for all metrics, representative designs;
 //! 5. verification: the representative designs and the original in the double lane change and
 //!    the constant-radius test (time mode, [`super::manoeuvres`]).
@@ -209,7 +210,9 @@ impl StudyRun {
             FileOpt::Nsga2 => OptimizerConfig::nsga2(a.population, a.seed).algorithm,
         };
         let constraints = a.constraint_handling;
-        let mut opt = Optimizer::new(OptimizerConfig { algorithm, population: a.population, constraints, seed: a.seed })?;
+        // `reference_level` accepts designs no worse than the original (an invalid original: V = 0).
+        let penalty_level = self.state.original.as_ref().and_then(|o| o.penalty).unwrap_or(0.0);
+        let mut opt = Optimizer::new(OptimizerConfig { algorithm, population: a.population, constraints, penalty_level, seed: a.seed })?;
         let x = std::mem::take(&mut self.state.doe_x);
         let e = std::mem::take(&mut self.state.doe_evals);
         let r = opt.initialise_evaluated(&self.problem, x, e)?;

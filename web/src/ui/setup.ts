@@ -63,7 +63,7 @@ export class SetupView implements View {
       int('DOE size (Sobol points)', 'doe_size'), int('Population', 'population'), int('Generations', 'generations'),
       int('RM-MEDA clusters K', 'clusters'), int('Seed', 'seed'),
       selectField(this.reg, this.state, 'Mode', 'mode', [['linear', 'linear (frequency domain)'], ['time', 'time (nonlinear simulation)']], () => s.mode, (v) => { s.mode = v as 'linear' | 'time'; }),
-      selectField(this.reg, this.state, 'Constraint handling', 'algorithm.constraint_handling', [['reference_level', 'no worse than the original (V ≤ original V)'], ['penalty', 'paper penalty (eq. 19)'], ['feasibility_first', 'feasibility first']],
+      selectField(this.reg, this.state, 'Constraint handling', 'algorithm.constraint_handling', [['penalty', 'paper penalty (eq. 19)'], ['feasibility_first', 'feasibility first'], ['reference_level', 'no worse than the original (V ≤ original V)']],
         () => a.constraint_handling ?? 'penalty', (v) => { a.constraint_handling = v as ConstraintHandling; }),
       selectField(this.reg, this.state, 'Optimizer', 'algorithm.optimizer', [['rm_meda', 'RM-MEDA'], ['nsga2', 'NSGA-II']], () => a.optimizer ?? 'rm_meda', (v) => { a.optimizer = v as 'rm_meda' | 'nsga2'; })));
   }

@@ -156,6 +156,12 @@ impl Optimizer {
 
     /// One generation: N offspring, evaluated in parallel, environmental selection.
     pub fn step<P: Problem + ?Sized>(&mut self, problem: &P) -> Result<GenerationReport> {
+        self.step_with(problem, |_, _| {})
+    }
+
+    /// [`Self::step`], showing every offspring and its evaluation to `seen` (in order) before
+    /// selection — for archives of designs the selection may drop.
+    pub fn step_with<P: Problem + ?Sized>(&mut self, problem: &P, mut seen: impl FnMut(&[f64], &Evaluation)) -> Result<GenerationReport> {
         if self.population.is_empty() {
             return Err(OlleyError::invalid_argument("step before initialise"));
         }
@@ -166,6 +172,7 @@ impl Optimizer {
             Algorithm::Nsga2(c) => nsga2::offspring(c, &self.population, bounds, self.config.constraints, n, &mut self.rng),
         };
         let evals = evaluate_batch(problem, &offspring);
+        offspring.iter().zip(&evals).for_each(|(x, e)| seen(x, e));
         self.evaluations += offspring.len();
         let mut pool = std::mem::take(&mut self.population);
         pool.extend(offspring.into_iter().zip(evals).map(|(x, evaluation)| Individual { x, evaluation, rank: 0 }));

@@ -201,9 +201,7 @@ impl StudyFile {
                 population: 100,
                 generations: 100,
                 clusters: 5,
-                // The paper's `penalty` keeps only least-V designs when no design meets every band
-                // (docs/study.md, "Constraint handling"); this keeps those and the trade-offs.
-                constraint_handling: ConstraintHandling::ReferenceLevel,
+                constraint_handling: ConstraintHandling::Penalty,
                 seed: 1,
             },
         }

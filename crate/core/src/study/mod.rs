@@ -4,6 +4,7 @@
 pub mod doe;
 pub mod figures;
 pub mod file;
+pub mod improvements;
 pub mod manoeuvre_figures;
 pub mod manoeuvres;
 pub mod metric_ids;

@@ -7,7 +7,7 @@ use super::manoeuvres::Verification;
 use super::report::HandlingCheck;
 use super::problem::StudyProblem;
 use super::stats::GenerationStats;
-use crate::optim::{Evaluation, Individual};
+use crate::optim::{Evaluation, Individual, Ranking};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -62,7 +62,8 @@ pub struct StudyResults {
     /// Objective labels: the metric id, wrapped as `|id|` when minimised as an absolute value.
     pub objectives: Vec<String>,
     pub original: DesignResult,
-    /// Valid rank-0 members of the final population, least penalty first.
+    /// The first front of the final population's valid rank-0 members and the improvements
+    /// archive, least penalty first ([`pareto_set`]).
     pub pareto: Vec<DesignResult>,
     pub representatives: Vec<Representative>,
     pub generations: Vec<GenerationStats>,
@@ -113,10 +114,21 @@ fn from_parts(variables: Vec<f64>, e: &Evaluation, metrics: BTreeMap<String, f64
     }
 }
 
-/// The Pareto set of a final population: valid rank-0 members, least penalty first (ties keep
-/// population order), each re-evaluated for all metrics.
-pub fn pareto_set(p: &StudyProblem, population: &[Individual]) -> Vec<DesignResult> {
-    let mut members: Vec<&Individual> = population.iter().filter(|i| i.rank == 0 && i.evaluation.is_valid()).collect();
+/// The Pareto set: the first front, under the run's ranking, of the final population's valid
+/// rank-0 members together with the improvements archive ([`super::improvements`]); each design
+/// once, least penalty first (ties keep population, then archive order), each re-evaluated for
+/// all metrics.
+pub fn pareto_set(p: &StudyProblem, population: &[Individual], archive: &[&Individual], ranking: Ranking) -> Vec<DesignResult> {
+    let mut pool: Vec<&Individual> = population.iter().filter(|i| i.rank == 0 && i.evaluation.is_valid()).collect();
+    for a in archive {
+        if !pool.iter().any(|m| m.x == a.x) {
+            pool.push(a);
+        }
+    }
+    let evals: Vec<&Evaluation> = pool.iter().map(|i| &i.evaluation).collect();
+    let mut first = crate::optim::constraint::fronts(&evals, ranking).into_iter().next().unwrap_or_default();
+    first.sort_unstable();
+    let mut members: Vec<&Individual> = first.into_iter().map(|k| pool[k]).collect();
     members.sort_by(|a, b| a.evaluation.penalty.total_cmp(&b.evaluation.penalty));
     let xs: Vec<&[f64]> = members.iter().map(|i| i.x.as_slice()).collect();
     use rayon::prelude::*;

@@ -6,7 +6,8 @@
 //! 3. the initial population preselected from the DOE (non-dominated rank, then least penalty —
 //!    the optimizer's own selection, under `reference_level` with the original's V as the
 //!    acceptance level) and one optimizer generation per step, with statistics;
-//! 4. the result: Pareto set re-evaluated for all metrics, representative designs;
+//! 4. the result: Pareto set (final population and improvements archive) re-evaluated for all
+//!    metrics, representative designs;
 //! 5. verification: the representative designs and the original in the double lane change and
 //!    the constant-radius test (time mode, [`super::manoeuvres`]).
 //!
@@ -15,6 +16,7 @@
 
 use super::doe;
 use super::file::{Optimizer as FileOpt, StudyFile};
+use super::improvements::{Improvements, Reference};
 use super::problem::{Evaluator, StudyProblem};
 use super::manoeuvres::{self, Traces, Verifier};
 use super::report::{handling_check, representatives_labelled, HandlingCheck};
@@ -54,6 +56,9 @@ pub struct Checkpoint {
     doe_x: Vec<Vec<f64>>,
     doe_evals: Vec<Evaluation>,
     optimizer: Option<Optimizer>,
+    /// Designs that beat the original across a whole objective group ([`Improvements`]).
+    #[serde(default)]
+    improvements: Improvements,
     frame: Option<HvFrame>,
     stats: Vec<GenerationStats>,
     invalid: BTreeMap<String, usize>,
@@ -96,6 +101,7 @@ impl StudyRun {
             doe_x: Vec::new(),
             doe_evals: Vec::new(),
             optimizer: None,
+            improvements: Improvements::default(),
             frame: None,
             stats: Vec::new(),
             invalid: BTreeMap::new(),
@@ -148,13 +154,16 @@ impl StudyRun {
     pub fn step(&mut self) -> Result<Progress> {
         match self.state.phase {
             Phase::Original => {
-                self.state.original = Some(results::original_result(&self.problem));
+                let original = results::original_result(&self.problem);
+                self.state.improvements = improvements_for(&self.problem, &original, self.state.study.algorithm.population);
+                self.state.original = Some(original);
                 self.state.phase = Phase::Doe;
             }
             Phase::Doe => self.doe_chunk()?,
             Phase::Generations => {
                 let opt = self.state.optimizer.as_mut().ok_or_else(|| OlleyError::invalid_argument("checkpoint has no optimizer"))?;
-                let r = opt.step(&self.problem)?;
+                let archive = &mut self.state.improvements;
+                let r = opt.step_with(&self.problem, |x, e| archive.offer(x, e))?;
                 self.push_stats(r);
                 if self.generation() >= self.state.study.algorithm.generations {
                     self.state.phase = Phase::Finalise;
@@ -189,6 +198,7 @@ impl StudyRun {
         let start = self.state.doe_x.len();
         let batch = doe::points(self.problem.bounds(), chunk.min(n - start), start, seed)?;
         let evals = evaluate_batch(&self.problem, &batch);
+        batch.iter().zip(&evals).for_each(|(x, e)| self.state.improvements.offer(x, e));
         self.state.doe_x.extend(batch);
         self.state.doe_evals.extend(evals);
         if self.state.doe_x.len() >= n {
@@ -231,7 +241,7 @@ impl StudyRun {
     fn finalise(&mut self) -> Result<()> {
         let opt = self.state.optimizer.as_ref().ok_or_else(|| OlleyError::invalid_argument("checkpoint has no optimizer"))?;
         let p = &self.problem;
-        let pareto = results::pareto_set(p, opt.population());
+        let pareto = results::pareto_set(p, opt.population(), &self.state.improvements.members(), opt.config().ranking());
         let ids: Vec<String> = p.study.objectives.iter().map(|o| o.metric.clone()).collect();
         let reps = representatives_labelled(&pareto, &ids);
         let invalid = results::invalid_table(&p.invalid_counts());
@@ -317,3 +327,17 @@ impl StudyRun {
 #[cfg(test)]
 #[path = "run_tests.rs"]
 mod tests;
+
+/// The improvements archive of a run: the original's objectives and V, one group per objective
+/// group present (ride, handling), at most one population per group. An invalid original has
+/// nothing to improve on: an empty archive.
+fn improvements_for(p: &StudyProblem, original: &results::DesignResult, population: usize) -> Improvements {
+    use crate::metrics::MetricGroup;
+    let (Some(penalty), true) = (original.penalty, original.valid) else { return Improvements::default() };
+    let groups: Vec<Vec<usize>> = [MetricGroup::Ride, MetricGroup::Handling]
+        .iter()
+        .map(|&g| p.study.objectives.iter().enumerate().filter(|(_, o)| super::metric_ids::metric_group(&o.metric) == Some(g)).map(|(k, _)| k).collect())
+        .filter(|v: &Vec<usize>| !v.is_empty())
+        .collect();
+    Improvements::new(Reference { objectives: original.objectives.clone(), penalty, groups }, population)
+}

@@ -120,13 +120,13 @@ fn nsga2_and_feasibility_first_also_run() {
     assert!(text.contains("\"pareto\""));
 }
 
-/// The default constraint method accepts designs no worse than the original: its V is the level,
-/// and the Pareto set (rank 0) holds only designs at or below it when the DOE has any.
+/// `reference_level` accepts designs no worse than the original: its V is the level, and the
+/// Pareto set holds only designs at or below it when the DOE has any.
 #[test]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn reference_level_is_the_original_penalty() {
-    let f = tiny();
-    assert_eq!(f.algorithm.constraint_handling, crate::study::file::ConstraintHandling::ReferenceLevel);
+    let mut f = tiny();
+    f.algorithm.constraint_handling = crate::study::file::ConstraintHandling::ReferenceLevel;
     let mut r = new_run(f);
     r.run_to_end(|_, _| true).unwrap();
     let v0 = r.results().unwrap().original.penalty.unwrap();

@@ -151,7 +151,7 @@ pub enum Optimizer {
 }
 
 /// The study file's `constraint_handling` is the optimizer's own enum (same snake_case names:
-/// `penalty`, `feasibility_first`), so the two cannot drift apart.
+/// `penalty`, `feasibility_first`, `reference_level`), so the two cannot drift apart.
 pub use crate::optim::ConstraintHandling;
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -5,6 +5,8 @@
 // Needs build/pkg/single (make wasm-single) and tests/node_modules (cd tests && npm ci).
 // Native and wasm runs alternate R times so that both see the same machine load; the figures
 // are medians over all rounds. Wall time only in the browser (no thread CPU clock there).
+// Defaults 9 rounds × 50 linear / 2 time evaluations: on the shared 2-core VM a 3-round ratio
+// swung from 1.33× to 2.67× within minutes; the 9-round medians held at 1.49–1.57× (docs/benchmarks.md).
 import { execFileSync } from 'node:child_process';
 import { createRequire } from 'node:module';
 import { mkdtempSync, rmSync } from 'node:fs';
@@ -17,8 +19,8 @@ const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const { chromium } = createRequire(join(root, 'tests', 'package.json'))('playwright-core');
 const args = process.argv.slice(2);
 const opt = (name, dflt) => { const i = args.indexOf(name); return i >= 0 ? Number(args[i + 1]) : dflt; };
-const counts = { linear: opt('--linear', 20), time: opt('--time', 3) };
-const rounds = opt('--rounds', 3);
+const counts = { linear: opt('--linear', 50), time: opt('--time', 2) };
+const rounds = opt('--rounds', 9);
 const CHROMIUM_ARGS = ['--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'];
 const native = join(root, 'target', 'release', 'examples', 'bench_native');
 const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];

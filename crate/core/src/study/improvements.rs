@@ -66,12 +66,8 @@ impl Improvements {
                 let pts: Vec<Vec<f64>> = members.iter().map(|m| point(&m.evaluation)).collect();
                 let refs: Vec<&[f64]> = pts.iter().map(Vec::as_slice).collect();
                 let all: Vec<usize> = (0..members.len()).collect();
-                let keep = reduce_by_crowding(&refs, &all, self.cap);
-                let mut slot = 0;
-                members.retain(|_| {
-                    slot += 1;
-                    keep.contains(&(slot - 1))
-                });
+                let kept: Vec<Individual> = reduce_by_crowding(&refs, &all, self.cap).into_iter().map(|k| members[k].clone()).collect();
+                *members = kept;
             }
         }
     }

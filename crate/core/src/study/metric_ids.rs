@@ -11,6 +11,12 @@ pub fn metric_group(id: &str) -> Option<MetricGroup> {
     resolve(id).map(|m| m.group)
 }
 
+/// Indices of the objective metrics that are in `group` (the acceptance check's handling group,
+/// the improvements archive's groups).
+pub fn objective_indices<'a>(metrics: impl IntoIterator<Item = &'a str>, group: MetricGroup) -> Vec<usize> {
+    metrics.into_iter().enumerate().filter(|(_, m)| metric_group(m) == Some(group)).map(|(k, _)| k).collect()
+}
+
 /// The unit of a metric id (empty if unknown).
 pub fn metric_unit(id: &str) -> String {
     resolve(id).map_or(String::new(), |m| m.unit)

@@ -160,14 +160,7 @@ pub struct HandlingCheck {
 }
 
 pub fn handling_check(r: &StudyResults) -> HandlingCheck {
-    let objectives: Vec<usize> = r
-        .study
-        .objectives
-        .iter()
-        .enumerate()
-        .filter(|(_, o)| super::metric_ids::metric_group(&o.metric) == Some(crate::metrics::MetricGroup::Handling))
-        .map(|(k, _)| k)
-        .collect();
+    let objectives = super::metric_ids::objective_indices(r.study.objectives.iter().map(|o| o.metric.as_str()), crate::metrics::MetricGroup::Handling);
     let (Some(v0), false) = (r.original.penalty, r.original.objectives.is_empty()) else {
         return HandlingCheck { objectives, strict: 0, weak: 0 };
     };

@@ -4,8 +4,8 @@
 //! 1. evaluate the original design;
 //! 2. the DOE over the enabled variables, in chunks of one population;
 //! 3. the initial population preselected from the DOE (non-dominated rank, then least penalty —
-//!    the optimizer's own selection, under `reference_level` with the original's V as the
-//!    acceptance level) and one optimizer generation per step, with statistics;
+//!    the optimizer's own selection; `reference_level` takes the original's V as its level) and
+//!    one optimizer generation per step, with statistics;
 //! 4. the result: Pareto set (final population and improvements archive) re-evaluated for all
 //!    metrics, representative designs;
 //! 5. verification: the representative designs and the original in the double lane change and
@@ -335,9 +335,9 @@ fn improvements_for(p: &StudyProblem, original: &results::DesignResult, populati
     use crate::metrics::MetricGroup;
     let (Some(penalty), true) = (original.penalty, original.valid) else { return Improvements::default() };
     let groups: Vec<Vec<usize>> = [MetricGroup::Ride, MetricGroup::Handling]
-        .iter()
-        .map(|&g| p.study.objectives.iter().enumerate().filter(|(_, o)| super::metric_ids::metric_group(&o.metric) == Some(g)).map(|(k, _)| k).collect())
-        .filter(|v: &Vec<usize>| !v.is_empty())
+        .map(|g| super::metric_ids::objective_indices(p.study.objectives.iter().map(|o| o.metric.as_str()), g))
+        .into_iter()
+        .filter(|v| !v.is_empty())
         .collect();
     Improvements::new(Reference { objectives: original.objectives.clone(), penalty, groups }, population)
 }

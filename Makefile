@@ -22,7 +22,7 @@ WASM_OPT ?= web/node_modules/.bin/wasm-opt
 WASM_OPT_FLAGS := -O3 --enable-threads --enable-bulk-memory --enable-nontrapping-float-to-int \
                   --enable-sign-ext --enable-mutable-globals --enable-multivalue --enable-reference-types
 
-.PHONY: types fuzz lint serve test dist bench bench-wasm install wasm wasm-single wasm-threads site test-native test-wasm test-e2e test-python clean
+.PHONY: types fuzz lint serve test dist bench bench-cargo bench-wasm install wasm wasm-single wasm-threads site test-native test-wasm test-e2e test-python clean
 
 install:
 	@bash tools/install.sh
@@ -106,8 +106,16 @@ test-python: install
 	$(VENV)/bin/python -m pip install --quiet --disable-pip-version-check --force-reinstall --no-deps build/wheels/olley-*.whl
 	$(VENV)/bin/python -m pytest -q tests/python
 
-## bench: every `cargo bench` target in the workspace
-bench: install
+## bench: every performance ratio (study vs its evaluations, time mode vs CommonRoad per simulated
+## second, wasm vs native, browser vs CLI study), sides alternated, into docs/benchmarks.md § Report
+BENCH_ROUNDS ?= 3
+bench: dist
+	cargo build --release -p olley-cli
+	cargo build --release -p olley-core --example study_overhead --example sim_second --example bench_native
+	bash tools/bench.sh $(BENCH_ROUNDS)
+
+## bench-cargo: every `cargo bench` target in the workspace
+bench-cargo: install
 	cargo bench --workspace
 
 ## bench-wasm: one evaluation (linear, time) native vs wasm32 in headless Chromium, and the

@@ -1,5 +1,5 @@
-//! Times the stages of one `time`-mode evaluation of the default car: each manoeuvre alone, the
-//! state derivative, and the whole evaluation.
+//! Times the stages of one `time`-mode evaluation of the default car: each manoeuvre alone at
+//! the step the time mode takes, the state derivative, and the whole evaluation.
 //! Run: `nice -n 5 cargo run --release -p olley-core --example time_bench [-- N [eval]]` (N whole
 //! evaluations, default 5; the medians of the thread CPU time and of the wall time are printed;
 //! `eval`: only the whole evaluation, for a profiler).
@@ -9,7 +9,7 @@ use olley_core::manoeuvre::lane_change::double_lane_change;
 use olley_core::manoeuvre::road_run::{road_run, RoadRun, ROAD_COSINES};
 use olley_core::manoeuvre::steer::{steer_test, SteerTest};
 use olley_core::metrics::evaluate::{evaluate, EvalOptions, Mode};
-use olley_core::metrics::time_metrics::{DLC_SPEED, RIDE_SETTLE};
+use olley_core::metrics::time_metrics::{TimeSteps, DLC_SPEED, RIDE_SETTLE};
 use olley_core::vehicle::default::default_vehicle;
 use olley_core::vehicle::equations::Inputs;
 use olley_core::vehicle::model::NX;
@@ -47,7 +47,15 @@ fn main() {
         time("evaluate (time, all metrics)", n, || evaluate(&spec, &opts));
         return;
     }
-    let veh = Vehicle::from_spec(&spec).unwrap();
+    let mut veh = Vehicle::from_spec(&spec).unwrap();
+    let steps = TimeSteps::for_vehicle(&mut veh, &opts).unwrap();
+    println!(
+        "steps: pulse steer {:.3} ms, lane change {:.3} ms, road run {:.3} ms",
+        steps.pulse * 1e3,
+        steps.lane_change * 1e3,
+        steps.ride * 1e3
+    );
+    time("step choice (two linearisations)", n, || TimeSteps::for_vehicle(&mut veh, &opts).unwrap());
     let x0 = veh.running_equilibrium(opts.speed).unwrap();
     let inp = Inputs { speed: opts.speed, steer: 0.01, ..Inputs::default() };
     let mut dx = [0.0; NX];
@@ -59,7 +67,7 @@ fn main() {
     println!("  = {:.2} µs per state derivative", us);
     time("running_equilibrium", n, || veh.running_equilibrium(opts.speed).unwrap());
     let cfg =
-        SteerTest { speed: opts.speed, target_lat_acc: opts.pulse_lat_acc, dt: opts.time_step, ..SteerTest::default() };
+        SteerTest { speed: opts.speed, target_lat_acc: opts.pulse_lat_acc, dt: steps.pulse, ..SteerTest::default() };
     time("pulse steer (ISO 7401)", n, || steer_test(&veh, &cfg, true).unwrap());
     time("constant radius (ISO 4138)", n, || {
         constant_radius_fit(&veh, opts.constant_radius, 4.0, opts.gradient_fit_max).unwrap()
@@ -69,11 +77,11 @@ fn main() {
     let window = ROAD_COSINES as f64 / ((band.1 - band.0) * opts.speed);
     time("road run (settle + window)", n, || {
         let run =
-            RoadRun { band, speed: opts.speed, duration: RIDE_SETTLE + window, dt: opts.time_step, every: 1, seed: 1 };
+            RoadRun { band, speed: opts.speed, duration: RIDE_SETTLE + window, dt: steps.ride, every: 1, seed: 1 };
         road_run(&veh, &road, &run).unwrap()
     });
     time("double lane change (ISO 3888-1)", n, || {
-        double_lane_change(&veh, DLC_SPEED, veh.body_width, opts.time_step).unwrap()
+        double_lane_change(&veh, DLC_SPEED, veh.body_width, steps.lane_change).unwrap()
     });
     let e = evaluate(&spec, &opts);
     assert!(e.valid, "{:?}", e.reason);

@@ -106,8 +106,9 @@ pub struct EvalOptions {
     pub road: RoadSpec,
     /// Parametric ids (e.g. `yaw_phase_0p35hz_deg`) computed in addition to the catalog.
     pub extra_metrics: Vec<String>,
-    /// Integration step of the time mode (s); 2 ms by default: halving it changes no time-mode
-    /// metric of the default car by more than 0.1 % (docs/benchmarks.md, step convergence).
+    /// Longest integration step of the time mode (s), at most and by default 5 ms; each
+    /// manoeuvre takes a shorter one where the car's fastest motions or the road's band need it
+    /// ([`super::time_steps`]; docs/vehicle.md, time integration).
     pub time_step: f64,
     /// Gauss–Legendre panels per octave of the linear ride integration.
     pub panels_per_octave: usize,
@@ -128,7 +129,7 @@ impl Default for EvalOptions {
             speed: 80.0 / 3.6,
             road: RoadSpec::default(),
             extra_metrics: Vec::new(),
-            time_step: 2e-3,
+            time_step: super::time_steps::MAX_STEP,
             panels_per_octave: 2,
             double_lane_change: true,
             pulse_lat_acc: 4.0,

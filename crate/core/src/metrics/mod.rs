@@ -10,6 +10,7 @@ pub mod names;
 pub(crate) mod resolve;
 pub(crate) mod ride_rates;
 pub mod time_metrics;
+pub mod time_steps;
 
 pub use catalog::{find, MetricGroup, MetricInfo, CATALOG};
 pub use evaluate::{evaluate, speed_from_kmh, EvalOptions, Evaluation, Mode, RoadSpec, TrackCoherence};

@@ -19,6 +19,7 @@ use super::linear_metrics::{
     check_ride_limits, half_car_metrics, modal_metrics, ride_metrics, yaw_fit_metrics, FIT_MAX_HZ,
 };
 use super::resolve::{phase_id, PhaseSignal};
+pub use super::time_steps::TimeSteps;
 use crate::analysis::handling_frf::ROLL_GAIN_MAX_HZ;
 use crate::analysis::linearise::linearise;
 use crate::analysis::ride_spectrum::RideResult;
@@ -42,24 +43,24 @@ pub const DLC_SPEED: f64 = crate::manoeuvre::standard::DLC_SPEED_KMH / 3.6;
 
 /// Every time-mode metric of `veh`.
 pub fn time_metrics(veh: &mut Vehicle, opts: &EvalOptions) -> Result<BTreeMap<String, f64>> {
-    if !(opts.time_step > 0.0 && opts.time_step <= 5e-3) {
-        return Err(OlleyError::validation(
-            "time_step",
-            format!("time step must be in (0, 5 ms], got {} s", opts.time_step),
-        ));
-    }
+    let steps = TimeSteps::for_vehicle(veh, opts)?;
+    time_metrics_at(veh, opts, &steps)
+}
+
+/// Every time-mode metric of `veh` with the manoeuvres integrated at `steps`.
+pub fn time_metrics_at(veh: &mut Vehicle, opts: &EvalOptions, steps: &TimeSteps) -> Result<BTreeMap<String, f64>> {
     let mut m = BTreeMap::new();
     half_car_metrics(veh, &mut m)?;
     let lin = linearise(veh, opts.speed)?;
     modal_metrics(veh, &lin, &mut m)?;
-    pulse_metrics(veh, opts, &mut m)?;
+    pulse_metrics(veh, opts, steps.pulse, &mut m)?;
     let cr = constant_radius_fit(veh, opts.constant_radius, opts.gradient_fit_max.max(4.0), opts.gradient_fit_max)?;
     m.insert("understeer_gradient_deg_per_g".into(), cr.understeer_gradient_deg_per_g);
     m.insert("roll_gradient_deg_per_g".into(), cr.roll_gradient_deg_per_g);
-    let r = ride_run(veh, opts)?;
+    let r = ride_run(veh, opts, steps.ride)?;
     ride_metrics(&r, &mut m);
     if opts.double_lane_change {
-        let dlc = double_lane_change(veh, DLC_SPEED, veh.body_width, opts.time_step)?;
+        let dlc = double_lane_change(veh, DLC_SPEED, veh.body_width, steps.lane_change)?;
         m.insert("dlc_peak_lat_acc".into(), dlc.peak_lat_acc);
         m.insert("dlc_peak_roll_deg".into(), dlc.peak_roll_deg);
         m.insert("dlc_peak_yaw_rate_deg_s".into(), dlc.peak_yaw_rate_deg_s);
@@ -78,9 +79,8 @@ fn column(h: &History, name: &str) -> Result<Vec<f64>> {
 }
 
 /// Handling FRFs from a simulated pulse steer.
-fn pulse_metrics(veh: &Vehicle, opts: &EvalOptions, m: &mut BTreeMap<String, f64>) -> Result<()> {
-    let cfg =
-        SteerTest { speed: opts.speed, target_lat_acc: opts.pulse_lat_acc, dt: opts.time_step, ..SteerTest::default() };
+fn pulse_metrics(veh: &Vehicle, opts: &EvalOptions, dt: f64, m: &mut BTreeMap<String, f64>) -> Result<()> {
+    let cfg = SteerTest { speed: opts.speed, target_lat_acc: opts.pulse_lat_acc, dt, ..SteerTest::default() };
     let h = steer_test(veh, &cfg, true)?;
     let rad = |v: Vec<f64>| v.into_iter().map(|d| d.to_radians()).collect::<Vec<f64>>();
     let steer = rad(column(&h, "steering_wheel_deg")?);
@@ -150,16 +150,24 @@ fn peak(frf: &SampledFrf) -> (f64, f64) {
     (frf.freq_hz[k] + d * df, b - 0.25 * (a - c) * d)
 }
 
-/// sqrt((1/F)·∫₀^F |H|² df) by the trapezoidal rule over the bins (paper eq. 8).
+/// sqrt((1/F)·∫₀^F |H|² df) by the trapezoidal rule over the bins (paper eq. 8), the last
+/// panel ending exactly at F (|H|² interpolated linearly there), so that the value does not
+/// depend on where the bin grid, which follows the record's sample count, happens to fall.
 fn rms_gain(frf: &SampledFrf, fmax: f64) -> f64 {
     let (f, h) = (&frf.freq_hz, &frf.h);
     let mut acc = 0.0;
     let mut top = 0.0;
     for i in 1..f.len() {
-        if f[i] > fmax {
+        let (g0, g1) = (h[i - 1].norm_sqr(), h[i].norm_sqr());
+        if f[i] >= fmax {
+            if f[i - 1] < fmax {
+                let t = (fmax - f[i - 1]) / (f[i] - f[i - 1]);
+                acc += 0.5 * (fmax - f[i - 1]) * (g0 + (g0 + t * (g1 - g0)));
+                top = fmax;
+            }
             break;
         }
-        acc += 0.5 * (f[i] - f[i - 1]) * (h[i].norm_sqr() + h[i - 1].norm_sqr());
+        acc += 0.5 * (f[i] - f[i - 1]) * (g0 + g1);
         top = f[i];
     }
     if top > 0.0 {
@@ -170,12 +178,11 @@ fn rms_gain(frf: &SampledFrf, fmax: f64) -> f64 {
 }
 
 /// Ride RMS values from a road run over one orthogonality window after settling.
-fn ride_run(veh: &Vehicle, opts: &EvalOptions) -> Result<RideResult> {
+fn ride_run(veh: &Vehicle, opts: &EvalOptions, dt: f64) -> Result<RideResult> {
     let v = opts.speed;
     let road = opts.road.two_track(0.5 * (veh.tracks.0 + veh.tracks.1))?;
     let band = (opts.road.band[0], opts.road.band[1]);
     let window = ROAD_COSINES as f64 / ((band.1 - band.0) * v);
-    let dt = opts.time_step;
     let run = RoadRun { band, speed: v, duration: RIDE_SETTLE + window, dt, every: 1, seed: 1 };
     let h = road_run(veh, &road, &run)?;
     let fs = 1.0 / dt;

@@ -75,3 +75,49 @@ fn time_mode_reports_the_lane_change_and_never_nan() {
     let e = evaluate(&spec, &bad);
     assert!(!e.valid && e.reason.unwrap().contains("time_step"));
 }
+
+/// The time mode's own steps against every manoeuvre at 0.25 ms (twenty times finer than the
+/// longest step): every metric within 0.5 %. The steps are chosen from the car's fastest
+/// motions, not fitted to this car, so the check is independent of the choice.
+#[test]
+#[cfg_attr(target_arch = "wasm32", ignore = "a 0.25 ms run of every manoeuvre takes minutes in wasm32 tests")]
+fn every_time_metric_is_within_half_a_percent_of_a_fine_step_run() {
+    use crate::metrics::time_metrics::{time_metrics_at, TimeSteps};
+    use crate::vehicle::Vehicle;
+    let opts = EvalOptions { mode: Mode::Time, ..EvalOptions::default() };
+    let mut veh = Vehicle::from_spec(&default_vehicle()).unwrap();
+    let own = TimeSteps::for_vehicle(&mut veh, &opts).unwrap();
+    // The steps are well above the fine reference, or the comparison would prove nothing.
+    assert!(own.pulse >= 4e-3 && own.lane_change >= 4e-3 && own.ride >= 3e-3, "{own:?}");
+    let coarse = time_metrics_at(&mut veh, &opts, &own).unwrap();
+    let fine = time_metrics_at(&mut veh, &opts, &TimeSteps::uniform(2.5e-4)).unwrap();
+    assert_eq!(coarse.len(), fine.len());
+    for (id, &a) in &fine {
+        let rel = (coarse[id] - a).abs() / a.abs().max(1e-12);
+        println!("{id:32} 0.25 ms {a:12.5} own steps {:12.5} {:+.4} %", coarse[id], 100.0 * rel);
+        assert!(rel <= 5e-3, "{id}: {} at {own:?} against {a} at 0.25 ms", coarse[id]);
+    }
+}
+
+/// The steps follow the fastest motion: the tyre / driveline modes speed up as 1/u, so at half
+/// the speed every step shrinks.
+#[test]
+fn the_steps_shrink_at_low_speed_and_never_exceed_the_option() {
+    use crate::metrics::time_metrics::TimeSteps;
+    use crate::vehicle::Vehicle;
+    let mut veh = Vehicle::from_spec(&default_vehicle()).unwrap();
+    let at = |veh: &mut Vehicle, kmh: f64, max: f64| {
+        let opts = EvalOptions {
+            mode: Mode::Time,
+            speed: kmh / 3.6,
+            time_step: max,
+            double_lane_change: false,
+            ..Default::default()
+        };
+        TimeSteps::for_vehicle(veh, &opts).unwrap()
+    };
+    let (fast, slow) = (at(&mut veh, 80.0, 5e-3), at(&mut veh, 40.0, 5e-3));
+    assert!(slow.pulse < 0.7 * fast.pulse && slow.ride < 0.7 * fast.ride, "{fast:?} {slow:?}");
+    let capped = at(&mut veh, 80.0, 1e-3);
+    assert_eq!(capped, TimeSteps::uniform(1e-3));
+}

@@ -21,14 +21,20 @@ use crate::{OlleyError, Result};
 /// Largest accepted |λ|·h of the wheel hop: inside the RK4 region's half-disc of radius 2.6.
 pub const WHEEL_HOP_STEP_LIMIT: f64 = 2.5;
 
+/// The steepest slope (N·s/m along the damper) of one corner's damper law.
+pub fn steepest_damper_slope(veh: &Vehicle, corner: usize) -> f64 {
+    let d = &veh.corners[corner].damper;
+    match veh.damper_law {
+        DamperLaw::Piecewise => d.c1.max(d.c2).max(d.c3).max(d.c4),
+        DamperLaw::Linear(l) => l[corner],
+    }
+}
+
 /// The wheel-hop oscillator of one corner at design: (mass kg, rate N/m, damping N·s/m).
 pub fn oscillator(veh: &Vehicle, corner: usize) -> Result<(f64, f64, f64)> {
     let c = &veh.corners[corner];
     let g = geometry(c, 0.0, 0.0)?;
-    let slope = match veh.damper_law {
-        DamperLaw::Piecewise => c.damper.c1.max(c.damper.c2).max(c.damper.c3).max(c.damper.c4),
-        DamperLaw::Linear(l) => l[corner],
-    };
+    let slope = steepest_damper_slope(veh, corner);
     let k = c.tyre_kz + c.spring_rate * g.spring_ratio * g.spring_ratio;
     let d = c.tyre_cz + slope * g.damper_ratio * g.damper_ratio;
     Ok((c.mass, k, d))

@@ -9,10 +9,10 @@
 //! slope, and each step is a fixed multiple of 1/|λ|max:
 //!
 //! * the handling manoeuvres (pulse steer, lane change) have low-frequency inputs; their
-//!   metrics stay within 0.1 % of a 0.1 ms run up to |λ|·h ≈ 1.9 and drift by 0.5–2 % at 2.3
+//!   metrics stay within 0.2 % of a 0.1 ms run up to |λ|·h ≈ 1.9 and drift by 0.3–1.8 % at 2.3
 //!   (docs/vehicle.md, time integration): h = [`HANDLING_RATE_STEP`]/|λ|max;
 //! * the road run drives those modes with the road's whole band, and the longitudinal seat
-//!   acceleration follows them: it stays within 0.1 % at |λ|·h ≈ 1.55 and is 12–17 % off at
+//!   acceleration follows them: it stays within 0.12 % at |λ|·h ≈ 1.55 and is 12–17 % off at
 //!   1.93, so h = [`RIDE_RATE_STEP`]/|λ|max. The road's band itself (up to n₂·v = 79 Hz at
 //!   100 km/h) is no tighter bound: at 100 km/h a 5 ms step (2π·n₂·v·h = 2.5, |λ|·h = 1.55)
 //!   keeps every ride metric within 0.3 %.

@@ -17,6 +17,8 @@ pub mod ride_spectrum;
 
 #[cfg(test)]
 mod acceptance_tests;
+#[cfg(test)]
+mod linearise_tests;
 
 /// Test fixture: the default car linearised about straight running at 80 km/h, and its dampers'
 /// small-amplitude equivalent coefficients (the A(c) the linear evaluation uses is `lin.a(&c)`).

@@ -20,12 +20,14 @@ use std::sync::OnceLock;
 pub(crate) mod linear;
 pub mod magic_formula;
 pub(crate) mod spec;
+pub mod tangent;
 pub(crate) mod tir;
 
 pub use spec::{TyreModel, TyreSpec};
 
 pub use linear::LinearTyre;
 pub use magic_formula::MagicFormula;
+pub use tangent::TyreTangent;
 
 /// What a tyre model needs at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]

@@ -6,13 +6,14 @@
 //! forces linearly), and y depends on ẋ only through accelerations, so C gains Gd·c·Aᵢ.
 //!
 //! The differences run with every tyre replaced by its first-order expansion about the
-//! linearisation point ([`TyreTangent`]): the perturbed tyre inputs are within O(h) of it, so
-//! the columns agree with differences of the model itself to O(h²), and the tyre model, most of
-//! a state derivative's cost, runs ten times per tyre and pass instead of twice per column.
+//! linearisation point ([`crate::tyre::TyreTangent`]): the perturbed tyre inputs are within O(h)
+//! of it, so the columns agree with differences of the model itself to O(h²), and the tyre
+//! model, most of a state derivative's cost, runs ten times per tyre and pass instead of twice
+//! per column. A corner's geometry is looked up again only where its travel or the rack moves.
 
-use crate::tyre::TyreTangent;
-use crate::vehicle::equations::{Frame, Inputs, TyreEval};
+use crate::vehicle::equations::{Frame, Inputs};
 use crate::vehicle::equilibrium::running_states;
+use crate::vehicle::expansion::{DerivativeEval, Expansion};
 use crate::vehicle::model::{ix, DamperLaw, State, Vehicle, NX};
 use crate::vehicle::observe::out::NY;
 use crate::Result;
@@ -44,19 +45,16 @@ pub struct LinearModel {
     pub gd: DMatrix<f64>,
 }
 
-/// Tyre expansions per corner and force pass about one linearisation point.
-type Tangents = [[Option<TyreTangent>; 2]; 4];
-
 fn eval(veh: &Vehicle, x: &State, inp: &Inputs) -> Result<(State, Frame)> {
     let mut dx = [0.0; NX];
     let frame = veh.derivatives(x, inp, &mut dx)?;
     Ok((dx, frame))
 }
 
-/// [`eval`] with the tyres' expansions in `tangents` (those still missing taken here).
-fn eval_tangent(veh: &Vehicle, x: &State, inp: &Inputs, tangents: &mut Tangents) -> Result<(State, Frame)> {
+/// [`eval`] reusing (or, at the first call, filling) the expansion `e` about one state.
+fn eval_about(veh: &Vehicle, x: &State, inp: &Inputs, e: &mut Expansion) -> Result<(State, Frame)> {
     let mut dx = [0.0; NX];
-    let frame = veh.derivatives_with(x, inp, &mut dx, &mut TyreEval::Tangent(tangents))?;
+    let frame = veh.derivatives_with(x, inp, &mut dx, &mut DerivativeEval::About(e))?;
     Ok((dx, frame))
 }
 
@@ -108,7 +106,7 @@ fn state_jacobian(
     inp0: &Inputs,
     states: &[usize],
     c0: &mut DMatrix<f64>,
-    tangents: &mut Tangents,
+    about: &mut Expansion,
 ) -> Result<DMatrix<f64>> {
     let n = states.len();
     let mut a0 = DMatrix::zeros(n, n);
@@ -117,8 +115,8 @@ fn state_jacobian(
         let (mut xp, mut xm) = (*x0, *x0);
         xp[s] += h;
         xm[s] -= h;
-        let (dp, fp) = eval_tangent(veh, &xp, inp0, tangents)?;
-        let (dm, fm) = eval_tangent(veh, &xm, inp0, tangents)?;
+        let (dp, fp) = eval_about(veh, &xp, inp0, about)?;
+        let (dm, fm) = eval_about(veh, &xm, inp0, about)?;
         for (row, &r) in states.iter().enumerate() {
             a0[(row, col)] = (dp[r] - dm[r]) / (2.0 * h);
         }
@@ -134,14 +132,14 @@ fn state_jacobian(
 /// [`state_jacobian`], accurate enough to drive a chord iteration.
 fn chord_jacobian(veh: &Vehicle, x0: &State, inp0: &Inputs, states: &[usize]) -> Result<DMatrix<f64>> {
     let n = states.len();
-    let mut tangents = Tangents::default();
-    let (d0, _) = eval_tangent(veh, x0, inp0, &mut tangents)?;
+    let mut about = Expansion::default();
+    let (d0, _) = eval_about(veh, x0, inp0, &mut about)?;
     let mut j = DMatrix::zeros(n, n);
     for (col, &s) in states.iter().enumerate() {
         let h = step(x0[s]);
         let mut xp = *x0;
         xp[s] += h;
-        let (dp, _) = eval_tangent(veh, &xp, inp0, &mut tangents)?;
+        let (dp, _) = eval_about(veh, &xp, inp0, &mut about)?;
         for (row, &r) in states.iter().enumerate() {
             j[(row, col)] = (dp[r] - d0[r]) / h;
         }
@@ -191,10 +189,10 @@ fn linearise_undamped(veh: &Vehicle, speed: f64) -> Result<LinearModel> {
     let u0 = [0.0; input::NU];
     let inp0 = to_inputs(speed, &u0);
     // The expansions are taken here, at the linearisation point itself.
-    let mut tangents = Tangents::default();
-    let (_, frame0) = eval_tangent(veh, &x0, &inp0, &mut tangents)?;
+    let mut about = Expansion::default();
+    let (_, frame0) = eval_about(veh, &x0, &inp0, &mut about)?;
     let mut c0 = DMatrix::zeros(NY, n);
-    let a0 = state_jacobian(veh, &x0, &inp0, &states, &mut c0, &mut tangents)?;
+    let a0 = state_jacobian(veh, &x0, &inp0, &states, &mut c0, &mut about)?;
     let mut b = DMatrix::zeros(n, input::NU);
     let mut d = DMatrix::zeros(NY, input::NU);
     for col in 0..input::NU {
@@ -203,8 +201,8 @@ fn linearise_undamped(veh: &Vehicle, speed: f64) -> Result<LinearModel> {
         up[col] += h;
         um[col] -= h;
         let (ip, im) = (to_inputs(speed, &up), to_inputs(speed, &um));
-        let (dp, fp) = eval_tangent(veh, &x0, &ip, &mut tangents)?;
-        let (dm, fm) = eval_tangent(veh, &x0, &im, &mut tangents)?;
+        let (dp, fp) = eval_about(veh, &x0, &ip, &mut about)?;
+        let (dm, fm) = eval_about(veh, &x0, &im, &mut about)?;
         let (yp, ym) = (veh.observe(&x0, &fp), veh.observe(&x0, &fm));
         for (row, &r) in states.iter().enumerate() {
             b[(row, col)] = (dp[r] - dm[r]) / (2.0 * h);

@@ -7,11 +7,12 @@
 //! Kane: (M_body + Σ m AᵀA)·u̇ = Σ Aᵀ(F − m b) + Aᵀ_P F_tyre + Q_suspension + body gyroscopic terms.
 //! Suspension forces act on the travel coordinate through their motion ratios (virtual work).
 
-use super::corner::{geometry, CornerGeometry};
+use super::corner::CornerGeometry;
+use super::expansion::DerivativeEval;
 use super::model::{ix, DamperLaw, State, Vehicle, RELAXATION_FLOOR, SLIP_SPEED_FLOOR};
 use super::stops;
 use crate::math::{atan, sin_cos};
-use crate::tyre::{TyreInput, TyreTangent};
+use crate::tyre::TyreInput;
 use crate::{OlleyError, Result};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
@@ -148,33 +149,6 @@ pub fn rack_travel(veh: &Vehicle, steer: f64) -> f64 {
     (-veh.rack_gain * steer).clamp(-veh.rack_limit, veh.rack_limit)
 }
 
-/// How the state derivative evaluates the tyre force model.
-pub enum TyreEval<'a> {
-    /// The model itself.
-    Model,
-    /// Each loaded tyre's first-order expansion per corner and force pass (first, second),
-    /// taken about the inputs of the first evaluation that finds the slot empty (see
-    /// [`TyreTangent`]): for differencing the derivative about one state.
-    Tangent(&'a mut [[Option<TyreTangent>; 2]; 4]),
-}
-
-impl TyreEval<'_> {
-    fn forces(
-        &mut self,
-        c: &super::model::Corner,
-        i: usize,
-        pass: usize,
-        input: &TyreInput,
-    ) -> crate::tyre::TyreForces {
-        match self {
-            TyreEval::Model => c.tyre.forces(input),
-            TyreEval::Tangent(slots) => {
-                slots[i][pass].get_or_insert_with(|| TyreTangent::of(&*c.tyre, input)).forces(input)
-            }
-        }
-    }
-}
-
 /// Mass matrix, right-hand side and observables of the generalised speeds at state `x`.
 #[derive(Default)]
 pub struct Assembly {
@@ -198,7 +172,7 @@ impl Vehicle {
     /// [`Vehicle::assemble`] with a given tyre contact model.
     pub fn assemble_with(&self, x: &State, inp: &Inputs, contact: Contact) -> Result<Assembly> {
         let mut asm = Assembly::default();
-        self.assemble_into(x, inp, contact, &mut asm, &mut TyreEval::Model)?;
+        self.assemble_into(x, inp, contact, &mut asm, &mut DerivativeEval::Model)?;
         Ok(asm)
     }
 
@@ -210,7 +184,7 @@ impl Vehicle {
         inp: &Inputs,
         contact: Contact,
         asm: &mut Assembly,
-        tyres: &mut TyreEval,
+        eval: &mut DerivativeEval,
     ) -> Result<()> {
         let Assembly { mass, rhs, frame, geo, slip_rate, spin_accel, trig, rot } = asm;
         let pos = Vector3::new(x[ix::POS], x[ix::POS + 1], x[ix::POS + 2]);
@@ -242,7 +216,7 @@ impl Vehicle {
         for (i, c) in self.corners.iter().enumerate() {
             let z = x[ix::TRAVEL + i];
             let zd = x[ix::TRAVEL_RATE + i];
-            let cg = geometry(c, z, rack)?;
+            let cg = eval.geometry(c, i, z, rack)?;
             geo[i] = cg;
             // Unsprung point mass on its path.
             let b = w.cross(&v) + w.cross(&w.cross(&cg.wc)) + 2.0 * zd * w.cross(&cg.dwc) + zd * zd * cg.ddwc;
@@ -261,7 +235,7 @@ impl Vehicle {
             frame.damper_vel[i] = vd;
             // Tyre, first pass: at the kinematic steer.
             patch[i] = self.patch(i, x, inp, contact, body, &cg);
-            first[i] = self.tyre_pass(i, x, &patch[i], rot, (cg.steer, 0.0), false, tyres);
+            first[i] = self.tyre_pass(i, x, &patch[i], rot, (cg.steer, 0.0), false, eval);
         }
         let rack_defl = self.rack_deflection(rot, &first);
         for (i, c) in self.corners.iter().enumerate() {
@@ -271,7 +245,7 @@ impl Vehicle {
             if patch[i].loaded() {
                 let dlean;
                 (steer, dlean) = self.compliance_steer(i, cg.steer, &first[i], rack_defl);
-                t = self.tyre_pass(i, x, &patch[i], rot, (steer, dlean), true, tyres);
+                t = self.tyre_pass(i, x, &patch[i], rot, (steer, dlean), true, eval);
             }
             let f_body = rot.transpose() * t.force_world;
             add_path_point(mass, rhs, 0.0, &cg.p, &cg.dp, i, &f_body);
@@ -301,14 +275,20 @@ impl Vehicle {
 
     /// State derivative ẋ = f(x, inputs); also returns the instant's observables.
     pub fn derivatives(&self, x: &State, inp: &Inputs, dx: &mut State) -> Result<Frame> {
-        self.derivatives_with(x, inp, dx, &mut TyreEval::Model)
+        self.derivatives_with(x, inp, dx, &mut DerivativeEval::Model)
     }
 
-    /// [`Vehicle::derivatives`] with the tyres evaluated as `tyres` says.
-    pub fn derivatives_with(&self, x: &State, inp: &Inputs, dx: &mut State, tyres: &mut TyreEval) -> Result<Frame> {
+    /// [`Vehicle::derivatives`] with the tyres and corner geometry evaluated as `eval` says.
+    pub(crate) fn derivatives_with(
+        &self,
+        x: &State,
+        inp: &Inputs,
+        dx: &mut State,
+        eval: &mut DerivativeEval,
+    ) -> Result<Frame> {
         let mut asm = Assembly::default();
         let contact = Contact { horizontal: self.ground_forces, bilateral: false };
-        self.assemble_into(x, inp, contact, &mut asm, tyres)?;
+        self.assemble_into(x, inp, contact, &mut asm, eval)?;
         let ud = super::spd::solve(&asm.mass, &asm.rhs).ok_or_else(|| OlleyError::Diverged {
             what: "mass matrix".into(),
             at: 0.0,
@@ -426,7 +406,7 @@ impl Vehicle {
         rot: &Matrix3<f64>,
         (steer, dlean): (f64, f64),
         final_pass: bool,
-        tyres: &mut TyreEval,
+        eval: &mut DerivativeEval,
     ) -> TyrePass {
         let c = &self.corners[i];
         let (ss, cs) = sin_cos(steer);
@@ -457,7 +437,7 @@ impl Vehicle {
             gamma: c.signs.gamma * (pt.lean + dlean),
             vx,
         };
-        let f = tyres.forces(c, i, usize::from(final_pass), &input);
+        let f = eval.forces(c, i, usize::from(final_pass), &input);
         let force_world = ef * f.fx + el * f.fy + Vector3::new(0.0, 0.0, pt.fz);
         // A loaded first pass is always followed by a second one, whose slip the lag uses.
         let alpha_kin = if final_pass { alpha_kin() } else { 0.0 };

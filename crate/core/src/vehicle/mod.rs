@@ -7,6 +7,7 @@ pub mod default;
 pub(crate) mod energy;
 pub mod equations;
 pub(crate) mod equilibrium;
+pub(crate) mod expansion;
 pub(crate) mod ideal;
 pub(crate) mod integrate;
 pub mod model;

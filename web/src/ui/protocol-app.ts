@@ -24,8 +24,9 @@ import type {
 /** olley-wasm's step report with what the worker adds: the rate and the checkpoint to store. */
 export type RunProgress = StepReport & {
   evaluations_per_s: number;
-  /** Opaque text to store; resuming from it continues after `generation`. */
-  checkpoint: string;
+  /** Opaque text to store; resuming from it continues after `generation`. Null on the steps
+   *  between checkpoints (they come at most about every hundred times their sealing cost). */
+  checkpoint: string | null;
 };
 
 export interface Catalogs {

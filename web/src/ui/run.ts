@@ -1,6 +1,7 @@
 // The Run tab: starts the study in the worker, shows progress (generation, ETA, evaluations/s),
-// live front and statistics plots, cancels at the next generation boundary, checkpoints every
-// completed generation in IndexedDB and offers to resume an interrupted run after a reload.
+// live front and statistics plots, cancels at the next generation boundary, stores the worker's
+// checkpoints (sent after completed generations, spaced by their cost) in IndexedDB and offers to
+// resume an interrupted run after a reload.
 
 import { metricAxis } from './metrics';
 import type { GenerationStats, Study, StudyResults } from './api';
@@ -11,6 +12,10 @@ import { hypervolumeChart } from './results';
 import type { RunProgress } from './protocol-app';
 import type { AppState } from './state';
 import { clearRun, loadRun, saveResults, saveRun, storeAvailable, type RunRecord } from './store';
+
+/** Shortest time between two live redraws (ms): each one is two charts rendered on the solver's
+ *  thread between generations and two SVGs laid out on the page's. */
+const LIVE_PLOT_MS = 1000;
 
 function eta(s: number | null): string {
   if (s === null || !Number.isFinite(s)) return '—';
@@ -36,6 +41,10 @@ export class RunView implements View {
   private abort: AbortController | null = null;
   private stats: GenerationStats[] = [];
   private drawing = false;
+  /** The newest progress not drawn yet, and whether a redraw of it is scheduled. */
+  private live: { p: RunProgress; study: Study } | null = null;
+  private liveTimer = false;
+  private lastDraw = -Infinity;
   /** IndexedDB writes in order: a late progress write must not overwrite the final state. */
   private saving: Promise<void> = Promise.resolve();
 
@@ -199,9 +208,12 @@ export class RunView implements View {
   }
 
   private progress(p: RunProgress, study: Study): void {
+    if (p.stats) this.stats.push(p.stats);
+    this.live = { p, study };
+    this.scheduleDraw();
+    if (p.checkpoint === null) return;
     // ETA from the evaluations still planned at the recent rate (DOE and generations alike).
     const left = p.evaluations_per_s > 0 ? (p.planned_evaluations - p.evaluations) / p.evaluations_per_s : null;
-    if (p.stats) this.stats.push(p.stats);
     // "generation g" appears only once g's checkpoint is in IndexedDB, so a reload at any time
     // resumes from at least the generation on screen (never from one before it).
     this.save(
@@ -218,48 +230,61 @@ export class RunView implements View {
         this.text.textContent = `generation ${p.generation}/${p.generations} · ETA ${eta(left)} · ${fmt(p.evaluations_per_s, 3)} evaluations/s · ${p.evaluations} evaluations`;
       },
     );
-    void this.drawLive(p, study);
   }
 
-  /** Live plots; skipped while the previous frame is still being drawn (never queues up). */
+  /** Draws the newest progress at most every LIVE_PLOT_MS and never two at once; the last
+   *  progress of a run is always drawn. */
+  private scheduleDraw(): void {
+    if (this.drawing || this.liveTimer) return;
+    this.liveTimer = true;
+    const wait = Math.max(0, this.lastDraw + LIVE_PLOT_MS - performance.now());
+    setTimeout(() => {
+      this.liveTimer = false;
+      const l = this.live;
+      if (!l) return;
+      this.live = null;
+      this.drawing = true;
+      this.lastDraw = performance.now();
+      void this.drawLive(l.p, l.study).finally(() => {
+        this.drawing = false;
+        if (this.live) this.scheduleDraw();
+      });
+    }, wait);
+  }
+
+  /** The live plots of one progress event. */
   private async drawLive(p: RunProgress, study: Study): Promise<void> {
-    if (this.drawing) return;
-    this.drawing = true;
-    try {
-      const labels = study.objectives.map((o) => o.metric);
-      const e = this.state.engine;
-      const jobs: Promise<void>[] = [];
-      if (p.front.length && labels.length >= 2) {
-        jobs.push(
-          e
-            .call('chart', {
-              ...this.frontPlot.chartSize(520, 340),
-              title: 'Current non-dominated set (first two objectives)',
-              x_label: metricAxis(this.state.catalogs.metrics, labels[0]!),
-              y_label: metricAxis(this.state.catalogs.metrics, labels[1]!),
-              series: [
-                {
-                  name: 'front',
-                  x: p.front.map((f) => f[0]!),
-                  y: p.front.map((f) => f[1]!),
-                  kind: 'points',
-                  colour: 1,
-                },
-              ],
-            })
-            .then((c) => this.frontPlot.render(c)),
-        );
-      }
-      if (this.stats.length) {
-        jobs.push(
-          e
-            .call('chart', hypervolumeChart(this.statsPlot.chartSize(520, 340), this.stats))
-            .then((c) => this.statsPlot.render(c)),
-        );
-      }
-      await Promise.allSettled(jobs);
-    } finally {
-      this.drawing = false;
+    const labels = study.objectives.map((o) => o.metric);
+    const e = this.state.engine;
+    const jobs: Promise<void>[] = [];
+    if (p.front.length && labels.length >= 2) {
+      jobs.push(
+        e
+          .call('chart', {
+            ...this.frontPlot.chartSize(520, 340),
+            title: 'Current non-dominated set (first two objectives)',
+            x_label: metricAxis(this.state.catalogs.metrics, labels[0]!),
+            y_label: metricAxis(this.state.catalogs.metrics, labels[1]!),
+            series: [
+              {
+                name: 'front',
+                x: p.front.map((f) => f[0]!),
+                y: p.front.map((f) => f[1]!),
+                kind: 'points',
+                colour: 1,
+              },
+            ],
+          })
+          .then((c) => this.frontPlot.render(c)),
+      );
     }
+    if (this.stats.length) {
+      jobs.push(
+        e
+          .call('chart', hypervolumeChart(this.statsPlot.chartSize(520, 340), this.stats))
+          .then((c) => this.statsPlot.render(c)),
+      );
+    }
+    await Promise.allSettled(jobs);
   }
 }

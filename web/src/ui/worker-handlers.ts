@@ -38,6 +38,10 @@ function call<K extends Export>(
   return f(...args);
 }
 
+/** Time between checkpoints over the time one took to seal: sealing then holds the worker's
+ *  thread about 1% of the run, and the page's clone and IndexedDB write a few times that. */
+const CHECKPOINT_SPACING = 100;
+
 export const appHandlers: { [M in AppMethod]: AppHandler<M> } = {
   catalogs(_p, { wasm }) {
     return {
@@ -70,12 +74,22 @@ export const appHandlers: { [M in AppMethod]: AppHandler<M> } = {
       let cancelled = false;
       let t = performance.now();
       let done: number | null = null;
+      // Sealing the whole state (the improvements archive is most of it) runs on this thread while
+      // the thread pool waits, and the page then clones and stores the text: a checkpoint is due
+      // once the time since the last one is CHECKPOINT_SPACING times what that one cost to seal.
+      let due = 0;
       while (!run.finished()) {
         const p = run.step();
         const now = performance.now();
         const rate = done === null || now <= t ? 0 : ((p.evaluations - done) * 1000) / (now - t);
         [t, done] = [now, p.evaluations];
-        const event: RunProgress = { ...p, evaluations_per_s: rate, checkpoint: run.checkpoint() };
+        let sealed: string | null = null;
+        if (now >= due || run.finished()) {
+          sealed = run.checkpoint();
+          const end = performance.now();
+          due = end + CHECKPOINT_SPACING * (end - now);
+        }
+        const event: RunProgress = { ...p, evaluations_per_s: rate, checkpoint: sealed };
         ctx.progress(event);
         // Yield so a cancel message is seen; stop at this generation boundary if asked.
         await ctx.checkpoint();

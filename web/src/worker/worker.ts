@@ -34,6 +34,18 @@ async function init(m: Extract<ToWorker, { kind: 'init' }>): Promise<void> {
   }
 }
 
+// A message to ourselves is a task after the pending messages (a cancel among them) without the
+// 4 ms that nested setTimeout(0) is clamped to once a job has yielded a few times.
+const wake = new MessageChannel();
+const woken: (() => void)[] = [];
+wake.port1.onmessage = () => woken.shift()?.();
+function yieldToEvents(): Promise<void> {
+  return new Promise((r) => {
+    woken.push(r);
+    wake.port2.postMessage(null);
+  });
+}
+
 async function run({ id, method, payload }: Extract<ToWorker, { kind: 'call' }>): Promise<void> {
   const ctx: JobContext<unknown> = {
     wasm: wasm!,
@@ -41,7 +53,7 @@ async function run({ id, method, payload }: Extract<ToWorker, { kind: 'call' }>)
     get cancelled() {
       return cancelled.has(id);
     },
-    checkpoint: () => new Promise((r) => setTimeout(r, 0)),
+    checkpoint: yieldToEvents,
   };
   try {
     const handler = handlers[method as Method] as Handler<Method> | undefined;

@@ -24,12 +24,12 @@ export const CHROMIUM_ARGS = [
 ];
 
 /**
- * Serves dist/ (options: coi, sw) and opens a fresh Chromium profile on it.
+ * Serves dist/ (options: coi, sw, root for another directory) and opens a fresh Chromium profile on it.
  * Returns { url, context, page, offOrigin, close() }; `offOrigin` collects every request that
  * left the page's origin (the tests assert it stays empty).
  */
-export async function open({ coi = true, sw = true } = {}) {
-  const server = await startServer({ root: DIST, port: 0, coi, sw });
+export async function open({ coi = true, sw = true, root = DIST } = {}) {
+  const server = await startServer({ root, port: 0, coi, sw });
   const profile = mkdtempSync(join(tmpdir(), 'olley-chromium-'));
   const context = await chromium.launchPersistentContext(profile, {
     executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',

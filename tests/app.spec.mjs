@@ -259,6 +259,14 @@ describe('app', () => {
     await resume.click();
     await tid(s.page, 'run-done').waitFor({ timeout: RUN_TIMEOUT });
     assert.match(await tid(s.page, 'progress').textContent(), /generation 6\/6/);
+    // Whichever generation the checkpoint was stored at, the resumed run ends where a run
+    // without the interruption ends.
+    const [resumed, straight] = await s.page.evaluate(async () => {
+      const app = globalThis.olleyApp;
+      const r = await globalThis.olleyEngine.call('runStudy', { text: JSON.stringify(app.study), checkpoint: null });
+      return [app.results.json, r.json];
+    });
+    assert.ok(resumed === straight, "the resumed run's results.json differs from an uninterrupted run's");
   });
 });
 

@@ -67,9 +67,10 @@ def rows(lines):
                 TARGETS[f],
             )
         elif f == "browser_over_cli_study":
+            same = "byte-identical results.json" if d["identical"] else "DIFFERENT results.json"
             yield (
-                "default study, headless Chromium (threads 2) / `olley study run` (process wall)",
-                f"{d['browser_s']} s / {d['cli_s']} s (Pareto designs {d['pareto_browser']} / {d['pareto_cli']})",
+                f"default study, headless Chromium ({d['engine']}) / `olley study run` (process wall), {same}",
+                f"{d['browser']['median']:.2f} s / {d['cli']['median']:.2f} s",
                 f"**{d['ratio']:.2f}×**",
                 TARGETS[f],
             )

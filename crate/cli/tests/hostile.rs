@@ -117,9 +117,9 @@ fn malformed_vehicle_files_are_exit_2_in_every_command() {
     let mut v = default_vehicle();
     v["rear"]["wheel"]["tyre"]["model"]["tir"] = "builtin:no_such_tyre".into();
     cases.push(("tyre.json", v, "rear.wheel.tyre.model.tir"));
-    let tir = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../core/data/tyres/olley_205_55r16.tir"))
+    let tir = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../core/data/tyres/mf61_205_55r16.tir"))
         .unwrap()
-        .replacen("[MODEL]", "[MODEL]\nFITTYP = 99", 1);
+        .replacen("FITTYP                   = 61", "FITTYP = 99", 1);
     let mut v = default_vehicle();
     v["front"]["wheel"]["tyre"]["model"]["tir"] = tir.into();
     cases.push(("fittyp.json", v, "front.wheel.tyre"));

@@ -1,14 +1,17 @@
 //! Times `TyreForceModel::forces` (the call the time-domain model makes 4× per integrator stage).
 //! Run: `cargo run --release -p olley-core --example tyre_bench`.
 
-use olley_core::tyre::{from_spec, TyreInput};
+use olley_core::tyre::{from_spec, MagicFormula, TyreInput};
 use olley_core::vehicle::default::default_vehicle;
 use std::hint::black_box;
 use std::time::Instant;
 
+/// The MF 5.2 / PAC2002 test fixture, so the MF 5.2 figures in docs/tyre.md stay comparable.
+const PAC2002: &str = include_str!("../src/tyre/magic_formula/testdata/chrono_pac2002_205_55r16_symmetric.tir");
+
 fn main() {
     let spec = default_vehicle().front.wheel.tyre;
-    let tyre = from_spec(&spec).expect("default tyre");
+    let tyre = MagicFormula::from_tir_text(PAC2002).expect("MF 5.2 fixture");
     let n = 2_000_000;
     let inputs: Vec<TyreInput> = (0..1024)
         .map(|i| {
@@ -26,13 +29,13 @@ fn main() {
         let t = Instant::now();
         let mut acc = 0.0;
         for i in 0..n {
-            let f = tyre.forces(black_box(&inputs[i & 1023]));
+            let f = olley_core::tyre::TyreForceModel::forces(&tyre, black_box(&inputs[i & 1023]));
             acc += f.fx + f.fy + f.mz;
         }
         let ns = t.elapsed().as_secs_f64() * 1e9 / n as f64;
         println!("MF 5.2 combined forces(): {ns:.1} ns/call (checksum {acc:.3e})");
     }
-    let mf = olley_core::tyre::magic_formula("builtin:olley_205_55r16").unwrap();
+    let mf = &tyre;
     for (name, which) in [("pure_lateral", 0), ("pure_longitudinal", 1), ("forces gamma=0", 2)] {
         let t = Instant::now();
         let mut acc = 0.0;
@@ -66,7 +69,7 @@ fn main() {
         black_box(from_spec(black_box(&spec)).unwrap());
     }
     println!("from_spec (builtin, cached parse): {:.2} µs", t.elapsed().as_secs_f64() * 1e3);
-    let text = olley_core::tyre::resolve_tir("builtin:olley_205_55r16").unwrap();
+    let text = PAC2002;
     let t = Instant::now();
     for _ in 0..200 {
         black_box(olley_core::tyre::MagicFormula::from_tir_text(black_box(text)).unwrap());

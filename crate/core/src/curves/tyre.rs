@@ -61,15 +61,17 @@ mod tests {
     use wasm_bindgen_test::wasm_bindgen_test as test;
 
     const MF62: &str = include_str!("../tyre/magic_formula/testdata/teasit_fsae_mf62_left.tir");
+    /// Symmetric (no force at zero slip), so the zero-slip samples are exactly zero.
+    const PAC2002: &str = include_str!("../tyre/magic_formula/testdata/chrono_pac2002_205_55r16_symmetric.tir");
 
     #[test]
     fn curves_are_the_models_forces_at_the_three_loads() {
-        let c = tyre_curves("builtin:olley_205_55r16", None, 40).unwrap();
+        let c = tyre_curves(PAC2002, None, 40).unwrap();
         // 40 rounds up to 41 samples; the loads are 0.5, 1 and 1.5 × FNOMIN = 4000 N.
         assert_eq!((c.alpha_rad.len(), c.kappa.len()), (41, 41));
         assert_eq!(c.fz_n, vec![2000.0, 4000.0, 6000.0]);
         assert_eq!((c.alpha_rad[0], c.alpha_rad[20], c.alpha_rad[40]), (-ALPHA_MAX, 0.0, ALPHA_MAX));
-        let m = MagicFormula::from_tir_text(resolve_tir("builtin:olley_205_55r16").unwrap()).unwrap();
+        let m = MagicFormula::from_tir_text(PAC2002).unwrap();
         for (i, &fz) in c.fz_n.iter().enumerate() {
             for j in [0, 7, 20, 33, 40] {
                 let a = c.alpha_rad[j];

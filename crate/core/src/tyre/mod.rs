@@ -74,7 +74,7 @@ pub trait TyreForceModel: Send + Sync {
 }
 
 /// Tyre property files shipped with Olley, by `builtin:` name.
-pub const BUILTIN_TIR: &[(&str, &str)] = &[("olley_205_55r16", include_str!("../../data/tyres/olley_205_55r16.tir"))];
+pub const BUILTIN_TIR: &[(&str, &str)] = &[("mf61_205_55r16", include_str!("../../data/tyres/mf61_205_55r16.tir"))];
 
 /// The text of a `.tir` given as in the vehicle file: `builtin:<name>` or the file's full text.
 pub fn resolve_tir(tir: &str) -> Result<&str> {

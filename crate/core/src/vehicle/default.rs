@@ -5,7 +5,7 @@
 use super::spec::*;
 
 /// Name of the tyre property file shipped for the default car (`builtin:` prefix in [`TyreModel`]).
-pub const DEFAULT_TIR: &str = "builtin:olley_205_55r16";
+pub const DEFAULT_TIR: &str = "builtin:mf61_205_55r16";
 
 fn bushing(radial: f64, axial: f64, conical: f64, torsional: f64) -> Bushing {
     Bushing { radial, axial, conical, torsional }

@@ -41,6 +41,8 @@ mod pure;
 mod tests;
 #[cfg(test)]
 mod tests_mf6;
+#[cfg(test)]
+mod tests_shipped;
 
 pub use coefficients::MfCoefficients;
 

@@ -9,12 +9,16 @@ use super::*;
 use crate::tyre::{from_spec, magic_formula, resolve_tir, TyreInput};
 use crate::tyre::{TyreModel, TyreSpec};
 
-fn shipped() -> MagicFormula {
-    magic_formula("builtin:olley_205_55r16").unwrap()
+/// A symmetric MF 5.2 / PAC2002 205/55 R16 set (Project Chrono coefficients; header of the file):
+/// its closed forms are simple because free rolling gives no force.
+pub(super) const PAC2002: &str = include_str!("testdata/chrono_pac2002_205_55r16_symmetric.tir");
+
+fn pac2002() -> MagicFormula {
+    MagicFormula::from_tir_text(PAC2002).unwrap()
 }
 
 fn tir() -> TirFile {
-    TirFile::parse(resolve_tir("builtin:olley_205_55r16").unwrap()).unwrap()
+    TirFile::parse(PAC2002).unwrap()
 }
 
 fn f(t: &MagicFormula, fz: f64, kappa: f64, alpha: f64, gamma: f64) -> TyreForces {
@@ -28,8 +32,8 @@ fn ky_analytic(fz: f64, fnomin: f64, pky1: f64, pky2: f64, lfzo: f64, lky: f64) 
 }
 
 #[test]
-fn shipped_file_has_passenger_car_magnitudes() {
-    let t = shipped();
+fn pac2002_file_has_passenger_car_magnitudes() {
+    let t = pac2002();
     let c = t.cornering_stiffness(4000.0);
     let mu = t.pure_lateral(4000.0, 0.3, 0.0).abs().max(t.pure_lateral(4000.0, 0.15, 0.0).abs()) / 4000.0;
     let sigma = t.relaxation_length(4000.0);
@@ -77,7 +81,7 @@ fn peak_argument(c: f64, e: f64) -> f64 {
 
 #[test]
 fn lateral_peak_is_mu_fz_at_the_predicted_slip_angle() {
-    let t = shipped();
+    let t = pac2002();
     let c = t.coefficients();
     for fz in [2000.0, 4000.0, 6000.0] {
         let dfz = (fz - 4000.0) / 4000.0;
@@ -107,7 +111,7 @@ fn lateral_peak_is_mu_fz_at_the_predicted_slip_angle() {
 
 #[test]
 fn fy_and_mz_are_odd_under_mirroring() {
-    let t = shipped();
+    let t = pac2002();
     for fz in [1500.0, 4000.0, 7000.0] {
         for alpha in [0.0, 0.003, 0.02, 0.08, 0.3, 1.2] {
             for gamma in [0.0, 0.01, -0.05] {
@@ -127,7 +131,7 @@ fn fy_and_mz_are_odd_under_mirroring() {
 
 #[test]
 fn combined_slip_never_increases_grip_and_reduces_fy_with_kappa() {
-    let t = shipped();
+    let t = pac2002();
     for fz in [2000.0, 4000.0, 6500.0] {
         let dfz = (fz - 4000.0) / 4000.0;
         let c = t.coefficients();
@@ -156,7 +160,7 @@ fn combined_slip_never_increases_grip_and_reduces_fy_with_kappa() {
 #[test]
 fn aligning_moment_trail_at_small_slip() {
     // α → 0, γ = 0: Mz/(−Fy) → Dt = QDZ1·(1 + QDZ2·dfz)·R0·Fz/Fz0 (Mzr vanishes for this file).
-    let t = shipped();
+    let t = pac2002();
     let c = t.coefficients();
     for fz in [2000.0, 4000.0, 6000.0] {
         let dfz = (fz - 4000.0) / 4000.0;
@@ -174,7 +178,7 @@ fn aligning_moment_trail_at_small_slip() {
 
 #[test]
 fn zero_load_and_bad_inputs_give_finite_forces() {
-    let t = shipped();
+    let t = pac2002();
     for fz in [0.0, -100.0, f64::NAN, f64::NEG_INFINITY] {
         assert_eq!(f(&t, fz, 0.1, 0.1, 0.1), TyreForces::default());
     }
@@ -193,7 +197,7 @@ fn zero_load_and_bad_inputs_give_finite_forces() {
 
 #[test]
 fn relaxation_length_is_positive_and_follows_pty() {
-    let t = shipped();
+    let t = pac2002();
     let c = t.coefficients();
     for fz in [0.0, 100.0, 1000.0, 4000.0, 9000.0, 1e6, f64::NAN] {
         assert!(t.relaxation_length(fz) > 0.0, "{fz}");
@@ -213,7 +217,7 @@ fn scaling_factors_act() {
     let mut file = tir();
     file.set_number("SCALING_COEFFICIENTS", "LMUY", 0.5);
     let half = MagicFormula::from_tir(&file).unwrap();
-    let full = shipped();
+    let full = pac2002();
     // Peak halves; slope (λKy unchanged) stays.
     let pk =
         |t: &MagicFormula| (1..400).map(|i| t.pure_lateral(4000.0, i as f64 * 1e-3, 0.0).abs()).fold(0.0, f64::max);
@@ -225,17 +229,16 @@ fn scaling_factors_act() {
 fn round_trip_keeps_the_model() {
     let file = tir();
     let back = TirFile::parse(&file.to_tir_string()).unwrap();
-    assert_eq!(MagicFormula::from_tir(&back).unwrap(), shipped());
-    let c = shipped().coefficients().clone();
+    assert_eq!(MagicFormula::from_tir(&back).unwrap(), pac2002());
+    let c = pac2002().coefficients().clone();
     assert_eq!((c.pky1, c.pdy1, c.qbz1, c.rbx1, c.lmuy), (-21.92, 1.0489, 10.904, 14.927, 1.0));
     assert_eq!(c.ssz1, 0.0);
 }
 
 #[test]
 fn units_are_converted_and_bad_files_rejected() {
-    let si = shipped();
-    let text = resolve_tir("builtin:olley_205_55r16")
-        .unwrap()
+    let si = pac2002();
+    let text = PAC2002
         .replace("LENGTH                   = 'meter'", "LENGTH = 'mm'")
         .replace("FORCE                    = 'newton'", "FORCE = 'kN'")
         .replace("UNLOADED_RADIUS          = 0.3165", "UNLOADED_RADIUS = 316.5")
@@ -249,7 +252,7 @@ fn units_are_converted_and_bad_files_rejected() {
     let (a, b) = (f(&si, 3000.0, 0.02, 0.05, 0.01), f(&conv, 3000.0, 0.02, 0.05, 0.01));
     assert!((a.fy - b.fy).abs() < 1e-9 * a.fy.abs() && (a.mz - b.mz).abs() < 1e-9 * a.mz.abs());
 
-    let base = resolve_tir("builtin:olley_205_55r16").unwrap();
+    let base = PAC2002;
     let bad = |from: &str, to: &str| -> String {
         assert!(base.contains(from), "{from}");
         match MagicFormula::from_tir_text(&base.replace(from, to)) {
@@ -276,9 +279,11 @@ fn from_spec_builds_both_models() {
         vertical_damping: 100.0,
         inflation_pressure: None,
     };
-    let mf = from_spec(&spec(TyreModel::MagicFormula { tir: "builtin:olley_205_55r16".into() })).unwrap();
-    assert!((mf.cornering_stiffness(4000.0) - shipped().cornering_stiffness(4000.0)).abs() < 1e-9);
-    let text = resolve_tir("builtin:olley_205_55r16").unwrap().to_string();
+    let builtin = crate::vehicle::default::DEFAULT_TIR;
+    let mf = from_spec(&spec(TyreModel::MagicFormula { tir: builtin.into() })).unwrap();
+    let parsed = MagicFormula::from_tir_text(resolve_tir(builtin).unwrap()).unwrap();
+    assert!((mf.cornering_stiffness(4000.0) - parsed.cornering_stiffness(4000.0)).abs() < 1e-9);
+    let text = resolve_tir(builtin).unwrap().to_string();
     let inline = from_spec(&spec(TyreModel::MagicFormula { tir: text })).unwrap();
     assert_eq!(inline.cornering_stiffness(3000.0), mf.cornering_stiffness(3000.0));
     assert!(matches!(

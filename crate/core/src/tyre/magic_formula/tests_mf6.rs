@@ -142,8 +142,16 @@ fn a_left_file_on_a_right_wheel_is_mirrored() {
 #[test]
 fn forces_are_finite_over_the_whole_operating_range() {
     // α ∈ [−0.3, 0.3] rad, κ ∈ [−0.5, 0.5], γ ∈ [−0.1, 0.1] rad, Fz ∈ [0.2, 2]·FNOMIN, both
-    // sides, three pressures, the synthetic and the published MF 6.1 and 6.2 files and the shipped file.
-    let files = [MF61, MF62, PUB61, PUB62, crate::tyre::resolve_tir("builtin:olley_205_55r16").unwrap()];
+    // sides, three pressures, the synthetic and the published MF 6.1 and 6.2 files, the shipped file and
+    // the MF 5.2 fixture.
+    let files = [
+        MF61,
+        MF62,
+        PUB61,
+        PUB62,
+        crate::tyre::resolve_tir(crate::vehicle::default::DEFAULT_TIR).unwrap(),
+        super::tests::PAC2002,
+    ];
     for text in files {
         for side in [WheelSide::Left, WheelSide::Right] {
             for p in [180e3, 220e3, 300e3] {
@@ -258,7 +266,11 @@ fn straight_running_yaw_rate(tir: &str) -> f64 {
     for w in [&mut spec.front.wheel, &mut spec.rear.wheel] {
         w.tyre.model = TyreModel::MagicFormula { tir: tir.to_string() };
     }
-    let veh = crate::vehicle::Vehicle::from_spec(&spec).unwrap();
+    straight_running_yaw_rate_of(&spec)
+}
+
+fn straight_running_yaw_rate_of(spec: &crate::vehicle::VehicleSpec) -> f64 {
+    let veh = crate::vehicle::Vehicle::from_spec(spec).unwrap();
     let speed = 80.0 / 3.6;
     let x0 = veh.running_equilibrium(speed).unwrap();
     let inputs = |_t: f64, _x: &crate::vehicle::model::State| crate::vehicle::equations::Inputs {
@@ -282,6 +294,22 @@ fn a_left_side_asymmetric_file_on_both_sides_runs_straight() {
     let unmirrored = straight_running_yaw_rate(&MF61.replace("'LEFT'", "'SYMMETRIC'"));
     println!("max |yaw rate| over 3 s: mirrored {mirrored:.3e} deg/s, not mirrored {unmirrored:.3e} deg/s");
     assert!(mirrored < 1e-6, "{mirrored}");
+    assert!(unmirrored > 1e-3, "{unmirrored}");
+}
+
+#[test]
+fn the_default_car_runs_straight_with_zero_yaw_rate() {
+    // The shipped tyre is a left-side fit with ply steer and conicity, mirrored on the right wheels.
+    let spec = crate::vehicle::default::default_vehicle();
+    let default_tir = crate::vehicle::default::DEFAULT_TIR;
+    for w in [&spec.front.wheel, &spec.rear.wheel] {
+        assert_eq!(w.tyre.model, TyreModel::MagicFormula { tir: default_tir.to_string() });
+    }
+    let yaw = straight_running_yaw_rate_of(&spec);
+    let text = crate::tyre::resolve_tir(default_tir).unwrap();
+    let unmirrored = straight_running_yaw_rate(&text.replace("'Left'", "'SYMMETRIC'"));
+    println!("default car, max |yaw rate| over 3 s: {yaw:.3e} deg/s; not mirrored {unmirrored:.3e} deg/s");
+    assert!(yaw < 1e-6, "{yaw}");
     assert!(unmirrored > 1e-3, "{unmirrored}");
 }
 

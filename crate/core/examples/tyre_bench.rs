@@ -35,7 +35,7 @@ fn main() {
         let ns = t.elapsed().as_secs_f64() * 1e9 / n as f64;
         println!("MF 5.2 combined forces(): {ns:.1} ns/call (checksum {acc:.3e})");
     }
-    let mf = &tyre;
+    let mf = tyre.clone();
     for (name, which) in [("pure_lateral", 0), ("pure_longitudinal", 1), ("forces gamma=0", 2)] {
         let t = Instant::now();
         let mut acc = 0.0;

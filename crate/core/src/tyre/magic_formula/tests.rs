@@ -6,7 +6,7 @@
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use super::*;
-use crate::tyre::{from_spec, magic_formula, resolve_tir, TyreInput};
+use crate::tyre::{from_spec, resolve_tir, TyreInput};
 use crate::tyre::{TyreModel, TyreSpec};
 
 /// A symmetric MF 5.2 / PAC2002 205/55 R16 set (Project Chrono coefficients; header of the file):

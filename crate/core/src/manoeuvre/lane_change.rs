@@ -312,10 +312,10 @@ mod tests {
 
     #[test]
     fn practice_keeps_the_first_clean_run_or_else_the_best_one() {
-        // A car with more roll understeer in the rear (pivot axis dropped 50 mm outboard) that
+        // A car with more roll understeer in the rear (pivot axis dropped 70 mm outboard) that
         // the first setting drives into a cone: practice must find a run at least as good.
         let mut spec = default_vehicle();
-        spec.rear.hardpoints.arm_pivot_outer[2] -= 0.05;
+        spec.rear.hardpoints.arm_pivot_outer[2] -= 0.07;
         let veh = Vehicle::from_spec(&spec).unwrap();
         let (v, w, dt) = (100.0 / 3.6, spec.body.width, 2e-3);
         let practised = double_lane_change(&veh, v, w, dt).unwrap();

@@ -43,7 +43,7 @@ describe('share-link codec', () => {
 
   test('a vehicle carrying real .tir files on both axles round-trips within MAX_FRAGMENT_CHARS', async () => {
     const root = join(here, '..', 'crate', 'core');
-    for (const f of ['src/tyre/magic_formula/testdata/teasit_fsae_mf62_left.tir', 'data/tyres/olley_205_55r16.tir']) {
+    for (const f of ['src/tyre/magic_formula/testdata/teasit_fsae_mf62_left.tir', 'data/tyres/mf61_205_55r16.tir']) {
       const tir = readFileSync(join(root, f), 'utf8');
       const tyre = { model: { type: 'magic_formula', tir }, unloaded_radius: 0.3, vertical_stiffness: 2e5 };
       const payload = { study: { ...study, vehicle: { front: { wheel: { tyre } }, rear: { wheel: { tyre } } } } };

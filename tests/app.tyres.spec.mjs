@@ -14,7 +14,7 @@ import { appSession, engineText, open, screenshot, tid } from './lib/browser.mjs
 
 const here = dirname(fileURLToPath(import.meta.url));
 const ROOT = join(here, '..');
-const SHIPPED = join(ROOT, 'crate', 'core', 'data', 'tyres', 'olley_205_55r16.tir');
+const SHIPPED = join(ROOT, 'crate', 'core', 'data', 'tyres', 'mf61_205_55r16.tir');
 const MF62 = join(ROOT, 'crate', 'core', 'src', 'tyre', 'magic_formula', 'testdata', 'teasit_fsae_mf62_left.tir');
 const COI = process.env.OLLEY_COI !== '0';
 /** share.ts: links whose fragment is longer are refused; longer than WARN get a note. */
@@ -103,7 +103,7 @@ describe('tyre curves and imported tyres in the share link', () => {
       for (const t of ['slip ratio κ (%)', 'longitudinal force Fx (kN)', ...legend])
         assert.ok(fx.texts.includes(t), `${axle} Fx: "${t}" missing from ${JSON.stringify(fx.texts)}`);
       assert.ok(fy.lines >= 3 && fx.lines >= 3);
-      assert.match(await tid(s.page, `tyre-${axle}-source`).textContent(), /olley_205_55r16 \(shipped with Olley\)/);
+      assert.match(await tid(s.page, `tyre-${axle}-source`).textContent(), /mf61_205_55r16 \(shipped with Olley\)/);
       assert.match(await tid(s.page, `tyre-${axle}-source`).textContent(), /FNOMIN = 4 kN/);
     }
   });

@@ -15,7 +15,7 @@ import { appSession, screenshot, setAlgorithm, tid } from './lib/browser.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const ROOT = join(here, '..');
-const TIR = join(ROOT, 'crate', 'core', 'data', 'tyres', 'olley_205_55r16.tir');
+const TIR = join(ROOT, 'crate', 'core', 'data', 'tyres', 'mf61_205_55r16.tir');
 const OLLEY = process.env.OLLEY_BIN ?? join(ROOT, 'target', 'debug', 'olley');
 const REDUCED = { doe_size: 24, population: 12, generations: 3, seed: 11 };
 const RUN_TIMEOUT = 240_000;
@@ -167,14 +167,11 @@ describe('app views', () => {
     const input = s.page.locator('input[aria-label="Import front .tir"]');
     const dir = mkdtempSync(join(tmpdir(), 'olley-tir-'));
     const bad = join(dir, 'broken.tir');
-    writeFileSync(
-      bad,
-      readFileSync(TIR, 'utf8')
-        .replace(/^\s*PCY1\s*=.*$/m, 'PCY1 = not-a-number')
-        .split('\n')
-        .slice(0, 40)
-        .join('\n'),
-    );
+    // Truncated just after a corrupt PCY1 (the shipped file's long licence header comes first).
+    const lines = readFileSync(TIR, 'utf8')
+      .replace(/^\s*PCY1\s*=.*$/m, 'PCY1 = not-a-number')
+      .split('\n');
+    writeFileSync(bad, lines.slice(0, lines.findIndex((l) => l.startsWith('PCY1')) + 1).join('\n'));
     await input.setInputFiles(bad);
     const msg = s.page.locator('.tir .plot-note').first();
     await s.page.waitForFunction(

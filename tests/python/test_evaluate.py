@@ -63,12 +63,16 @@ def test_bad_input_names_the_field():
 
 
 def _tir(**keys):
-    """The shipped default tyre's .tir text with `keys` set in its [MODEL] section."""
-    path = os.path.join(os.path.dirname(__file__), "..", "..", "crate", "core", "data", "tyres", "olley_205_55r16.tir")
+    """The shipped default tyre's .tir text with `keys` set: replaced where the file has them
+    (a repeated key's last value would win), else added to its [MODEL] section."""
+    path = os.path.join(os.path.dirname(__file__), "..", "..", "crate", "core", "data", "tyres", "mf61_205_55r16.tir")
     with open(path, encoding="utf-8") as f:
         text = f.read()
-    extra = "".join(f"\n{k} = {v}" for k, v in keys.items())
-    return text.replace("[MODEL]", "[MODEL]" + extra, 1)
+    for k, v in keys.items():
+        text, n = re.subn(rf"(?m)^{k}\s*=.*$", f"{k} = {v}", text, count=1)
+        if n == 0:
+            text = text.replace("[MODEL]", f"[MODEL]\n{k} = {v}", 1)
+    return text
 
 
 def test_a_vehicle_file_that_fails_validation_raises_as_the_cli_exits_2(olley_bin, tmp_path):

@@ -262,10 +262,10 @@ fn penalty_and_algorithm(file: &StudyFile, errs: &mut Vec<OlleyError>) {
     }
     if a.optimizer == Optimizer::RmMeda && a.clusters < 1 {
         errs.push(OlleyError::validation("algorithm.clusters", "RM-MEDA needs at least one cluster"));
-    } else if a.optimizer == Optimizer::RmMeda && a.population < 2 * a.clusters {
+    } else if a.optimizer == Optimizer::RmMeda && a.population < a.clusters.saturating_mul(2) {
         errs.push(OlleyError::validation(
             "algorithm.population",
-            format!("population {} is below 2·K = {}", a.population, 2 * a.clusters),
+            format!("population {} is below 2·K = {}", a.population, a.clusters.saturating_mul(2)),
         ));
     }
     if a.doe_size < a.population || a.doe_size > 1_000_000 {
@@ -309,6 +309,13 @@ mod tests {
             assert!(v.lower <= v.reference && v.reference <= v.upper, "{}", v.def.id);
         }
         assert!(validate(&StudyFile::quick_study()).is_ok());
+    }
+
+    #[test]
+    fn a_cluster_count_past_half_the_address_space_is_an_error_not_an_overflow() {
+        let mut f = StudyFile::default_study();
+        f.algorithm.clusters = usize::MAX;
+        assert_eq!(paths(&f), vec!["algorithm.population".to_string()]);
     }
 
     #[test]

@@ -45,10 +45,16 @@ def rows(lines):
         f = d["figure"]
         if f == "study_cpu_over_lone_evaluations":
             yield (
-                "default study's CPU (all threads, up to the verification) / sum of its evaluations alone (one thread)",
-                f"{d['study_cpu_s']:.2f} s / {d['lone_evaluations_cpu_s']:.2f} s ({d['evaluations']} evaluations)",
-                f"**{d['ratio']:.3f}**",
+                "default study's CPU on one thread (up to the verification) / sum of its evaluations alone",
+                f"{d['study_1_thread_cpu_s']:.2f} s / {d['lone_evaluations_cpu_s']:.2f} s ({d['evaluations']} evaluations)",
+                f"**{d['ratio_1_thread']:.3f}**",
                 TARGETS[f],
+            )
+            yield (
+                f"the same study on {d['threads']} threads (CPU of all threads) / sum of its evaluations alone",
+                f"{d['study_cpu_s']:.2f} s / {d['lone_evaluations_cpu_s']:.2f} s (wall {d['study_wall_s']:.2f} s)",
+                f"{d['ratio']:.3f}",
+                "—",
             )
         elif f == "time_mode_per_simulated_second":
             yield (

@@ -1,14 +1,17 @@
 //! The default study's CPU time against the sum of its evaluations measured alone.
 //! Run: `cargo run --release -p olley-core --example study_overhead [-- ROUNDS]` (default 3).
 //!
-//! A: the study as `olley study run` drives it, up to its verification: every step on the rayon
-//! pool (one thread per core), the checkpoint sealed after every step; the process's CPU time
-//! (user + system of all threads, getrusage) over the run.
+//! A: the study as `olley study run` drives it, up to its verification: every step on a rayon
+//! pool, the checkpoint sealed after every step; the process's CPU time (user + system of all
+//! threads, getrusage) over the run. Once on a pool of one thread (A1), once on one thread per
+//! core (A2).
 //! B: every design A evaluated (recorded once, in a run of its own), evaluated again one after
 //! another on one thread; that thread's CPU time.
-//! A and B alternate ROUNDS times; the medians and their ratio A/B are printed as one JSON line.
-//! The ratio is the cost of everything the study does besides evaluating (DOE, optimizer,
-//! screening, the improvements archive, the hypervolume, the checkpoints, thread hand-overs).
+//! A1, A2 and B alternate ROUNDS times; the medians and the ratios are printed as one JSON line.
+//! A1/B is the cost of everything the study does besides evaluating (DOE, optimizer, screening,
+//! the improvements archive, the hypervolume, the checkpoints); A2/B adds what running two
+//! evaluations at once costs each of them (threads sharing a core's caches and, on a VM, often
+//! one physical core) and the thread hand-overs.
 
 use olley_core::study::model::model_evaluator;
 use olley_core::study::run::{integrity::seal, Phase};
@@ -75,8 +78,14 @@ fn main() {
     optimise(StudyRun::new(file.clone(), recorder).expect("study"));
     let designs = std::mem::take(&mut *seen.lock().unwrap());
 
-    let (mut study_cpu, mut study_wall, mut alone_cpu) = (Vec::new(), Vec::new(), Vec::new());
+    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("thread pool");
+    let (mut serial_cpu, mut study_cpu, mut study_wall, mut alone_cpu) = (vec![], vec![], vec![], vec![]);
     for _ in 0..rounds {
+        let run = StudyRun::new(file.clone(), model.clone()).expect("study");
+        let c = process_cpu();
+        std::hint::black_box(one.install(|| optimise(run)));
+        serial_cpu.push(process_cpu() - c);
+
         let run = StudyRun::new(file.clone(), model.clone()).expect("study");
         let (c, w) = (process_cpu(), Instant::now());
         std::hint::black_box(optimise(run));
@@ -89,12 +98,15 @@ fn main() {
         }
         alone_cpu.push(thread_cpu() - c);
     }
-    let (a, b) = (median(study_cpu), median(alone_cpu));
+    let (a1, a2, b) = (median(serial_cpu), median(study_cpu), median(alone_cpu));
     println!(
         "{{\"figure\":\"study_cpu_over_lone_evaluations\",\"evaluations\":{},\"rounds\":{rounds},\
-         \"study_cpu_s\":{a:.3},\"study_wall_s\":{:.3},\"lone_evaluations_cpu_s\":{b:.3},\"ratio\":{:.3}}}",
+         \"threads\":{},\"study_1_thread_cpu_s\":{a1:.3},\"study_cpu_s\":{a2:.3},\"study_wall_s\":{:.3},\
+         \"lone_evaluations_cpu_s\":{b:.3},\"ratio_1_thread\":{:.3},\"ratio\":{:.3}}}",
         designs.len(),
+        rayon::current_num_threads(),
         median(study_wall),
-        a / b
+        a1 / b,
+        a2 / b
     );
 }

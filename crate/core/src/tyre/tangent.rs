@@ -90,7 +90,7 @@ mod tests {
 
     #[test]
     fn magic_formula_expansion_is_second_order_accurate() {
-        let mf = magic_formula("builtin:olley_205_55r16").unwrap();
+        let mf = magic_formula("builtin:mf61_205_55r16").unwrap();
         let at = TyreInput { fz: 3800.0, kappa: 0.002, alpha: 0.01, gamma: -0.01, vx: 22.0 };
         let tan = TyreTangent::of(&mf, &at);
         assert_eq!(tan.forces(&at), mf.forces(&at));

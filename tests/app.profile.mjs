@@ -9,6 +9,7 @@
 // functions have names only in a build without wasm-opt (`make wasm-threads site WASM_OPT=`).
 import { writeFileSync } from 'node:fs';
 import { engineText, open } from './lib/browser.mjs';
+import { timedRun } from './lib/timed-run.mjs';
 
 const CATEGORIES = [
   '__metadata',
@@ -48,21 +49,7 @@ try {
   const done = new Promise((r) => cdp.once('Tracing.tracingComplete', r));
   await cdp.send('Tracing.start', { traceConfig: { includedCategories: CATEGORIES.split(',') } });
   await s.page.locator('[data-testid="run"]:not([disabled])').waitFor();
-  // Timed and awaited in the page (as tools/bench-app.mjs): Playwright's own waiting polls on
-  // animation frames, which would add a rendered frame every 16 ms to the page's thread.
-  const seconds = await s.page.evaluate(
-    () =>
-      new Promise((resolve) => {
-        const t0 = performance.now();
-        const seen = new MutationObserver(() => {
-          if (!document.querySelector('[data-testid="run-done"]')) return;
-          seen.disconnect();
-          resolve((performance.now() - t0) / 1000);
-        });
-        seen.observe(document.body, { childList: true, subtree: true });
-        document.querySelector('[data-testid="run"]').click();
-      }),
-  );
+  const seconds = await timedRun(s.page);
   await cdp.send('Tracing.end');
   await done;
   if (process.env.TRACE) writeFileSync(process.env.TRACE, JSON.stringify({ traceEvents: events }));

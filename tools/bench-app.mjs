@@ -11,6 +11,7 @@ import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { timedRun } from '../tests/lib/timed-run.mjs';
 import { startServer } from './serve.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
@@ -53,21 +54,7 @@ async function runBrowser(dist) {
     await engine.filter({ hasText: /^(threads \d+|single)$/ }).waitFor({ timeout: 120_000 });
     await page.locator('[data-testid="run-tab"]').click();
     await page.locator('[data-testid="run"]:not([disabled])').waitFor();
-    // Timed in the page from the click to the "run done" element, seen by a MutationObserver:
-    // Playwright's own waiting polls on animation frames, which would render a frame every 16 ms.
-    const seconds = await page.evaluate(
-      () =>
-        new Promise((resolve) => {
-          const t0 = performance.now();
-          const seen = new MutationObserver(() => {
-            if (!document.querySelector('[data-testid="run-done"]')) return;
-            seen.disconnect();
-            resolve((performance.now() - t0) / 1000);
-          });
-          seen.observe(document.body, { childList: true, subtree: true });
-          document.querySelector('[data-testid="run"]').click();
-        }),
-    );
+    const seconds = await timedRun(page);
     const json = await page.evaluate(() => globalThis.olleyApp.results.json);
     return { seconds, engine: (await engine.textContent()).trim(), json };
   } finally {

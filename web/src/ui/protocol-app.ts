@@ -25,7 +25,8 @@ import type {
 export type RunProgress = StepReport & {
   evaluations_per_s: number;
   /** Opaque text to store; resuming from it continues after `generation`. Null on the steps
-   *  between checkpoints (they come at most about every hundred times their sealing cost). */
+   *  between checkpoints (they come about every hundred times their sealing cost, and at least
+   *  every tenth of the run's generations). */
   checkpoint: string | null;
 };
 

@@ -41,6 +41,9 @@ function call<K extends Export>(
 /** Time between checkpoints over the time one took to seal: sealing then holds the worker's
  *  thread about 1% of the run, and the page's clone and IndexedDB write a few times that. */
 const CHECKPOINT_SPACING = 100;
+/** Whatever the timing, a checkpoint at least every tenth of the run's generations: a reload
+ *  never loses more, and a short run checkpoints every generation. */
+const CHECKPOINTS_PER_RUN = 10;
 
 export const appHandlers: { [M in AppMethod]: AppHandler<M> } = {
   catalogs(_p, { wasm }) {
@@ -78,14 +81,18 @@ export const appHandlers: { [M in AppMethod]: AppHandler<M> } = {
       // the thread pool waits, and the page then clones and stores the text: a checkpoint is due
       // once the time since the last one is CHECKPOINT_SPACING times what that one cost to seal.
       let due = 0;
+      let sealedAt = -1;
       while (!run.finished()) {
         const p = run.step();
         const now = performance.now();
         const rate = done === null || now <= t ? 0 : ((p.evaluations - done) * 1000) / (now - t);
         [t, done] = [now, p.evaluations];
         let sealed: string | null = null;
-        if (now >= due || run.finished()) {
+        const every = Math.max(1, Math.ceil(p.generations / CHECKPOINTS_PER_RUN));
+        const milestone = p.generation > 0 && p.generation % every === 0 && p.generation !== sealedAt;
+        if (now >= due || milestone || run.finished()) {
           sealed = run.checkpoint();
+          sealedAt = p.generation;
           const end = performance.now();
           due = end + CHECKPOINT_SPACING * (end - now);
         }
